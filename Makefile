@@ -1,0 +1,59 @@
+# hairlod: the two commands are `make demo` and `make test`; both set up a
+# fresh Debian machine first (`make deps`), then build with CMake + ccache.
+
+# Every Debian package the project needs, in one place.
+DEBIAN_PACKAGES := \
+  g++ make cmake pkg-config ccache \
+  libcgal-dev libgmp-dev libmpfr-dev libboost-dev \
+  libeigen3-dev libfcl-dev libccd-dev libassimp-dev libopenmesh-dev \
+  libgtest-dev googletest libcli11-dev nlohmann-json3-dev libstb-dev \
+  assimp-testmodels
+
+PRESET ?= release
+BUILD_DIR := build
+JOBS ?= $(shell nproc 2>/dev/null || echo 2)
+SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
+DEMO_OUT := results/demo
+
+.PHONY: all deps configure build demo test clean help
+
+all: build
+
+help:
+	@echo "make demo   install dependencies, build, inspect the built-in synthetic head"
+	@echo "make test   install dependencies, build, run every test (ctest)"
+	@echo "make deps   install the Debian packages listed in this Makefile (apt-get)"
+	@echo "make build  configure and build into $(BUILD_DIR)/ (PRESET=$(PRESET))"
+
+# Installs only what is missing; prints one line and does nothing otherwise.
+deps:
+	@missing=""; \
+	for p in $(DEBIAN_PACKAGES); do \
+	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "install ok installed" || missing="$$missing $$p"; \
+	done; \
+	if [ -z "$$missing" ]; then echo "deps: all $(words $(DEBIAN_PACKAGES)) Debian packages present"; \
+	else echo "deps: installing$$missing"; \
+	  $(SUDO) env DEBIAN_FRONTEND=noninteractive apt-get update -q && \
+	  $(SUDO) env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends $$missing; \
+	fi
+
+configure: deps
+	@[ -f $(BUILD_DIR)/CMakeCache.txt ] || cmake --preset $(PRESET)
+
+build: configure
+	cmake --build $(BUILD_DIR) -j $(JOBS)
+
+# The built-in default head is generated at build time into $(BUILD_DIR)/assets/.
+DEFAULT_HEAD := $(BUILD_DIR)/assets/synthetic_head.obj
+
+demo: build
+	@mkdir -p $(DEMO_OUT)
+	$(BUILD_DIR)/bin/scalp_tools inspect $(DEFAULT_HEAD)
+	$(BUILD_DIR)/bin/scalp_tools inspect $(DEFAULT_HEAD) --json > $(DEMO_OUT)/inspect_synthetic_head.json
+	@echo "demo: wrote $(DEMO_OUT)/inspect_synthetic_head.json"
+
+test: build
+	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
+
+clean:
+	rm -rf $(BUILD_DIR) build-dev build-asan

@@ -1,0 +1,23 @@
+# scalp_tools: the CGAL scalp pipeline and its executable. CGAL stays in this
+# folder (and the exact referee) because it is slow to compile.
+add_library(scalp_tools_commands STATIC
+  frame_options.cpp
+  inspect_command.cpp
+  synth_head_command.cpp
+)
+target_include_directories(scalp_tools_commands PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(scalp_tools_commands
+  PUBLIC hairlod_core CLI11::CLI11 nlohmann_json::nlohmann_json
+  PRIVATE hairlod_warnings)
+
+add_executable(scalp_tools main.cpp)
+target_link_libraries(scalp_tools PRIVATE scalp_tools_commands hairlod_warnings)
+
+# The built-in default head, made by our own code at build time.
+set(HAIRLOD_SYNTHETIC_HEAD ${PROJECT_BINARY_DIR}/assets/synthetic_head.obj CACHE INTERNAL "")
+add_custom_command(
+  OUTPUT ${HAIRLOD_SYNTHETIC_HEAD}
+  COMMAND scalp_tools synth-head --out ${HAIRLOD_SYNTHETIC_HEAD}
+  DEPENDS scalp_tools
+  COMMENT "Generating the synthetic head")
+add_custom_target(synthetic_head ALL DEPENDS ${HAIRLOD_SYNTHETIC_HEAD})

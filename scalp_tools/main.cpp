@@ -1,0 +1,20 @@
+// scalp_tools: head mesh in, scalp and roots out (CGAL inside).
+#include <CLI/CLI.hpp>
+
+#include "cli/run_cli.h"
+#include "core/version.h"
+#include "scalp_tools/inspect_command.h"
+#include "scalp_tools/synth_head_command.h"
+
+int main(int argc, char** argv) {
+  CLI::App app(
+      "scalp_tools: turn a head mesh into a scalp and a root set for hair.\n"
+      "All lengths are metres and the head frame is +Y up, +Z front (glTF's); each command\n"
+      "takes --up/--front/--units to bring a file into it. Errors print one line, exit 2.",
+      "scalp_tools");
+  app.set_version_flag("--version", std::string("scalp_tools (hairlod) ") + hairlod::kVersion);
+  app.require_subcommand(1);
+  hairlod::add_inspect_command(app);
+  hairlod::add_synth_head_command(app);
+  return hairlod::run_cli(app, argc, argv);
+}

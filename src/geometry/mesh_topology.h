@@ -1,0 +1,21 @@
+#pragma once
+// Counts that tell whether a mesh is one closed surface: components, border
+// and non-manifold edges, Euler characteristic V - E + F (2 for a closed
+// genus-0 surface).
+#include "geometry/tri_mesh.h"
+
+namespace hairlod {
+
+struct MeshTopology {
+  long long vertices = 0;           // vertices referenced by at least one face
+  long long edges = 0;              // undirected edges
+  long long faces = 0;
+  int components = 0;               // connected through shared edges
+  long long border_edges = 0;       // edges with one incident face
+  long long nonmanifold_edges = 0;  // edges with three or more incident faces
+  long long euler_characteristic() const { return vertices - edges + faces; }
+};
+
+MeshTopology mesh_topology(const TriMesh& mesh);
+
+}  // namespace hairlod

@@ -1,0 +1,23 @@
+# Unit tests mirror the source tree (tests/src/... for src/..., tests/scalp_tools
+# for scalp_tools/); CLI tests run the executables through tests/cli/expect.sh.
+include(GoogleTest)
+
+add_executable(hairlod_tests
+  src/geometry/test_detect_units.cpp
+  src/geometry/test_head_frame.cpp
+  src/geometry/test_mesh_topology.cpp
+  src/geometry/test_weld_vertices.cpp
+  src/io/test_import_mesh.cpp
+  src/synth/test_synthetic_head.cpp
+  scalp_tools/test_inspect_json.cpp
+)
+target_include_directories(hairlod_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hairlod_tests PRIVATE scalp_tools_commands GTest::gtest_main hairlod_warnings)
+target_compile_definitions(hairlod_tests PRIVATE
+  HAIRLOD_ASSETS_DEFAULT="${HAIRLOD_ASSETS_DEFAULT}"
+  HAIRLOD_ASSIMP_MODELS_DEFAULT="${HAIRLOD_ASSIMP_MODELS}"
+  HAIRLOD_SYNTHETIC_HEAD_OBJ="${HAIRLOD_SYNTHETIC_HEAD}")
+add_dependencies(hairlod_tests synthetic_head)
+gtest_discover_tests(hairlod_tests DISCOVERY_TIMEOUT 60)
+
+include(cli/cli_tests.cmake)
