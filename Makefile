@@ -6,7 +6,8 @@ DEBIAN_PACKAGES := \
   g++ make cmake pkg-config ccache \
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev \
   libeigen3-dev libfcl-dev libccd-dev libassimp-dev libopenmesh-dev \
-  libgtest-dev googletest libcli11-dev nlohmann-json3-dev libstb-dev \
+  libgtest-dev googletest libcli11-dev nlohmann-json3-dev libstb-dev libtinygltf-dev \
+  python3-matplotlib \
   assimp-testmodels
 
 PRESET ?= release

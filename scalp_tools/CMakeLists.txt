@@ -1,13 +1,27 @@
 # scalp_tools: the CGAL scalp pipeline and its executable. CGAL stays in this
 # folder (and the exact referee) because it is slow to compile.
+# CGAL lives in two translation units under cgal/ (each costs ~30 s to compile).
+add_library(scalp_cgal STATIC
+  cgal/remesh_scalp.cpp
+)
+target_include_directories(scalp_cgal PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(scalp_cgal PUBLIC hairlod_core PRIVATE CGAL::CGAL hairlod_warnings)
+
 add_library(scalp_tools_commands STATIC
   frame_options.cpp
   inspect_command.cpp
+  isolate_head.cpp
+  package.cpp
+  place_roots.cpp
+  preprocess.cpp
+  preprocess_command.cpp
+  root_uniformity.cpp
+  separate_scalp.cpp
   synth_head_command.cpp
 )
 target_include_directories(scalp_tools_commands PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(scalp_tools_commands
-  PUBLIC hairlod_core CLI11::CLI11 nlohmann_json::nlohmann_json
+  PUBLIC hairlod_core scalp_cgal CLI11::CLI11 nlohmann_json::nlohmann_json
   PRIVATE hairlod_warnings)
 
 add_executable(scalp_tools main.cpp)

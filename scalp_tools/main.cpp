@@ -4,6 +4,7 @@
 #include "cli/run_cli.h"
 #include "core/version.h"
 #include "scalp_tools/inspect_command.h"
+#include "scalp_tools/preprocess_command.h"
 #include "scalp_tools/synth_head_command.h"
 
 int main(int argc, char** argv) {
@@ -15,6 +16,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("scalp_tools (hairlod) ") + hairlod::kVersion);
   app.require_subcommand(1);
   hairlod::add_inspect_command(app);
+  hairlod::add_preprocess_command(app);
   hairlod::add_synth_head_command(app);
   return hairlod::run_cli(app, argc, argv);
 }

@@ -1,17 +1,28 @@
 # hairlod_core: geometry types, import, I/O. No CGAL here (it lives in
 # scalp_tools/ and the exact referee); the simulator links only this.
 add_library(hairlod_core STATIC
+  core/sha256.cpp
+  geometry/collapse_short_border_edges.cpp
+  geometry/cross_sections.cpp
+  gl/gl_buffers.cpp
+  gl/write_glb.cpp
+  geometry/cut_level_set.cpp
   geometry/detect_units.cpp
+  geometry/hairline_model.cpp
+  geometry/head_landmarks.cpp
+  geometry/flip_to_improve_angles.cpp
   geometry/head_frame.cpp
   geometry/mesh_topology.cpp
+  geometry/triangle_quality.cpp
   geometry/weld_vertices.cpp
   io/atomic_write.cpp
   io/import_mesh.cpp
   io/precheck_file.cpp
+  io/read_image.cpp
   io/write_obj.cpp
   synth/synthetic_head.cpp
 )
 target_include_directories(hairlod_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hairlod_core
   PUBLIC Eigen3::Eigen
-  PRIVATE assimp::assimp hairlod_warnings)
+  PRIVATE assimp::assimp PkgConfig::STB TinyGLTF::TinyGLTF hairlod_warnings)

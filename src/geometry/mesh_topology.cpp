@@ -4,6 +4,8 @@
 #include <numeric>
 #include <unordered_map>
 
+#include "core/error.h"
+
 namespace hairlod {
 namespace {
 
@@ -17,7 +19,86 @@ struct DisjointSets {
   void join(int a, int b) { parent[find(a)] = find(b); }
 };
 
+unsigned long long edge_key(int a, int b) {
+  return (static_cast<unsigned long long>(std::min(a, b)) << 32) | static_cast<unsigned>(std::max(a, b));
+}
+
+DisjointSets join_faces_by_edges(const TriMesh& mesh) {
+  DisjointSets sets(mesh.faces.size());
+  std::unordered_map<unsigned long long, int> first_face;
+  first_face.reserve(mesh.faces.size() * 2);
+  for (int f = 0; f < static_cast<int>(mesh.faces.size()); ++f)
+    for (int k = 0; k < 3; ++k) {
+      auto [it, inserted] = first_face.try_emplace(edge_key(mesh.faces[f][k], mesh.faces[f][(k + 1) % 3]), f);
+      if (!inserted) sets.join(f, it->second);
+    }
+  return sets;
+}
+
 }  // namespace
+
+std::vector<int> face_components(const TriMesh& mesh) {
+  DisjointSets sets = join_faces_by_edges(mesh);
+  std::vector<int> id(mesh.faces.size()), root_id(mesh.faces.size(), -1);
+  int next = 0;
+  for (int f = 0; f < static_cast<int>(mesh.faces.size()); ++f) {
+    int& r = root_id[sets.find(f)];
+    if (r < 0) r = next++;
+    id[f] = r;
+  }
+  return id;
+}
+
+std::vector<std::vector<int>> boundary_loops(const TriMesh& mesh) {
+  // A border edge is a directed half-edge whose twin is missing.
+  std::unordered_map<unsigned long long, int> count;
+  for (const auto& f : mesh.faces)
+    for (int k = 0; k < 3; ++k) ++count[edge_key(f[k], f[(k + 1) % 3])];
+  std::unordered_map<int, int> next;  // border half-edge a -> b, keyed by a
+  for (const auto& f : mesh.faces)
+    for (int k = 0; k < 3; ++k) {
+      const int a = f[k], b = f[(k + 1) % 3];
+      if (count[edge_key(a, b)] != 1) continue;
+      if (!next.emplace(a, b).second) throw Error("boundary passes twice through vertex " + std::to_string(a));
+    }
+  std::vector<std::vector<int>> loops;
+  while (!next.empty()) {
+    std::vector<int> loop;
+    int v = next.begin()->first;
+    while (true) {
+      auto it = next.find(v);
+      if (it == next.end()) break;
+      loop.push_back(v);
+      v = it->second;
+      next.erase(it);
+    }
+    if (v != loop.front()) throw Error("boundary does not close into a loop");
+    loops.push_back(std::move(loop));
+  }
+  return loops;
+}
+
+TriMesh submesh(const TriMesh& mesh, const std::vector<int>& faces) {
+  TriMesh out;
+  out.parts = mesh.parts;
+  std::vector<int> index(mesh.vertices.size(), -1);
+  for (int f : faces) {
+    Eigen::Vector3i t;
+    for (int k = 0; k < 3; ++k) {
+      int& i = index[mesh.faces[f][k]];
+      if (i < 0) {
+        i = static_cast<int>(out.vertices.size());
+        out.vertices.push_back(mesh.vertices[mesh.faces[f][k]]);
+      }
+      t[k] = i;
+    }
+    out.faces.push_back(t);
+    if (!mesh.corner_uv.empty())
+      for (int k = 0; k < 3; ++k) out.corner_uv.push_back(mesh.corner_uv[3 * f + k]);
+    if (!mesh.face_part.empty()) out.face_part.push_back(mesh.face_part[f]);
+  }
+  return out;
+}
 
 MeshTopology mesh_topology(const TriMesh& mesh) {
   MeshTopology t;

@@ -18,4 +18,15 @@ struct MeshTopology {
 
 MeshTopology mesh_topology(const TriMesh& mesh);
 
+// Component id (0..n-1) of each face, faces joined through shared edges.
+std::vector<int> face_components(const TriMesh& mesh);
+
+// Closed loops of border edges, each a list of vertex indices in order.
+// Throws Error when the border is not a set of simple loops (a non-manifold vertex).
+std::vector<std::vector<int>> boundary_loops(const TriMesh& mesh);
+
+// The mesh restricted to `faces` (indices into mesh.faces), vertices compacted;
+// UVs and parts carried along.
+TriMesh submesh(const TriMesh& mesh, const std::vector<int>& faces);
+
 }  // namespace hairlod

@@ -86,18 +86,16 @@ bool synthetic_head_contains(const SyntheticHeadParams& params, const Eigen::Vec
   return synthetic_head_radial_gap(params, p) < 0;
 }
 
-// Hairline height as a function of azimuth psi (0 = front, pi = back):
-// h = back + (front - back) * ((1 + cos psi) / 2)^0.5, which puts the
-// temples (psi = pi/2) about 70% of the way up from the nape to the forehead.
+HeadLandmarks synthetic_head_landmarks(const SyntheticHeadParams& p) {
+  const double a = p.cranium_semi_axes_m.x(), b = p.cranium_semi_axes_m.y();
+  HeadLandmarks h;
+  h.crown = Eigen::Vector3d(0, synthetic_head_radius(p, Eigen::Vector3d::UnitY()), 0);
+  h.cap_breadth_m = 2 * (2 * a * a * b / (a * a + b * b));
+  return h;
+}
+
 bool synthetic_head_in_scalp(const SyntheticHeadParams& p, const Eigen::Vector3d& point) {
-  const Eigen::Vector3d d = point.normalized();
-  const double psi = std::atan2(d.x(), d.z());
-  const double h = p.hairline_back + (p.hairline_front - p.hairline_back) *
-                                         std::sqrt(0.5 * (1.0 + std::cos(psi)));
-  const double ear_clearance = 2.0 * p.ear_width_rad;
-  const bool on_ear = std::acos(std::clamp(d.dot(kLeftEarDir), -1.0, 1.0)) < ear_clearance ||
-                      std::acos(std::clamp(d.dot(kRightEarDir), -1.0, 1.0)) < ear_clearance;
-  return d.y() > h && !on_ear;
+  return hairline_margin(p.hairline, synthetic_head_landmarks(p), point) > 0;
 }
 
 TriMesh make_synthetic_head(const SyntheticHeadParams& params) {

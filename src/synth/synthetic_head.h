@@ -3,11 +3,12 @@
 // star-shaped about the origin, so it is one radius function r(direction)
 // and every question about it has an analytic answer:
 //   inside(p)   <=>  |p| < r(p / |p|)
-//   in_scalp(p) <=>  the hairline model below says the direction is scalp.
+//   in_scalp(p) <=>  hairline_margin(p) > 0 with the head's exact landmarks.
 // The mesh is a geodesic sphere with each vertex d moved to r(d) d.
 // Head frame: metres, +Y up, +Z front, origin at the cranium's centre.
 #include <Eigen/Core>
 
+#include "geometry/hairline_model.h"
 #include "geometry/tri_mesh.h"
 
 namespace hairlod {
@@ -24,10 +25,9 @@ struct SyntheticHeadParams {
   // Nose and ears: Gaussian bumps of the radius around a direction.
   double nose_height_m = 0.018, nose_width_rad = 0.16;
   double ear_height_m = 0.014, ear_width_rad = 0.14;
-  // Hairline: a direction d is scalp when d.y > the hairline height, which
-  // goes from the forehead (front) through the temples to the nape (back),
-  // and it is not on an ear.
-  double hairline_front = 0.35, hairline_back = -0.50;
+  // Hair grows where the hairline model (hairline_model.h) says, with the
+  // landmarks computed exactly from the cranium (synthetic_head_landmarks).
+  HairlineParams hairline;
   int subdivisions = 5;  // geodesic sphere: 20 * 4^n faces (5 -> 20480)
 };
 
@@ -36,7 +36,11 @@ double synthetic_head_radius(const SyntheticHeadParams& params, const Eigen::Vec
 // Signed radial gap |p| - r(p/|p|): negative inside, positive outside.
 double synthetic_head_radial_gap(const SyntheticHeadParams& params, const Eigen::Vector3d& p);
 bool synthetic_head_contains(const SyntheticHeadParams& params, const Eigen::Vector3d& p);
-// Whether the surface point in direction of p (any point but the origin) is scalp.
+// Crown at the cranium's top; cap breadth S = 2 d*, where the ellipsoid's
+// section at depth d* is 2 d* wide: d* = 2 a^2 b / (a^2 + b^2) (a breadth,
+// b height semi-axis). The neck and bumps do not reach that high.
+HeadLandmarks synthetic_head_landmarks(const SyntheticHeadParams& params);
+// Whether surface point p is scalp: hairline_margin(p) > 0.
 bool synthetic_head_in_scalp(const SyntheticHeadParams& params, const Eigen::Vector3d& p);
 
 // The mesh, with parts "skin" (0) and "scalp" (1) by each face's centroid.

@@ -91,15 +91,21 @@ TEST(SyntheticHead, ScalpIsAnAdultSizedCapThatExcludesFaceEarsAndNeck) {
   const TriMesh m = make_synthetic_head(p);
   const double scalp_cm2 = area(m, 1) * 1e4;
   // Human scalp: about 600-800 cm2 (DESIGN.md). The synthetic hairline keeps
-  // well clear of the ears, so it sits a little under that (558 cm2).
+  // well clear of the ears, so it sits a little under that (543 cm2).
   EXPECT_GT(scalp_cm2, 500);
   EXPECT_LT(scalp_cm2, 900);
-  EXPECT_TRUE(synthetic_head_in_scalp(p, Eigen::Vector3d::UnitY()));               // crown
-  EXPECT_TRUE(synthetic_head_in_scalp(p, Eigen::Vector3d(0, 0.2, -1)));            // back of the head
-  EXPECT_FALSE(synthetic_head_in_scalp(p, Eigen::Vector3d(0, -0.15, 1)));          // nose
-  EXPECT_FALSE(synthetic_head_in_scalp(p, Eigen::Vector3d(0, 0.2, 1)));            // forehead
-  EXPECT_FALSE(synthetic_head_in_scalp(p, Eigen::Vector3d(1, -0.12, -0.05)));      // ear
-  EXPECT_FALSE(synthetic_head_in_scalp(p, Eigen::Vector3d(0, -1, 0)));             // neck
+  auto on_surface = [&](double x, double y, double z) {
+    const Eigen::Vector3d d = Eigen::Vector3d(x, y, z).normalized();
+    return synthetic_head_in_scalp(p, synthetic_head_radius(p, d) * d);
+  };
+  EXPECT_TRUE(on_surface(0, 1, 0));          // crown
+  EXPECT_TRUE(on_surface(0, 0.2, -1));       // back of the head
+  EXPECT_TRUE(on_surface(0.7, 0.7, 0));      // above the ear
+  EXPECT_FALSE(on_surface(0, -0.15, 1));     // nose
+  EXPECT_FALSE(on_surface(0, 0.2, 1));       // forehead
+  EXPECT_FALSE(on_surface(1, -0.12, -0.05)); // ear centre
+  EXPECT_FALSE(on_surface(1, 0.05, -0.05));  // ear top
+  EXPECT_FALSE(on_surface(0, -1, 0));        // neck
   // One connected patch: scalp faces joined through shared edges.
   TriMesh scalp;
   scalp.vertices = m.vertices;

@@ -1,0 +1,121 @@
+#include "scalp_tools/package.h"
+
+#include <unistd.h>
+
+#include "core/error.h"
+#include "core/sha256.h"
+#include "core/version.h"
+#include "gl/write_glb.h"
+#include "io/atomic_write.h"
+
+namespace hairlod {
+namespace {
+
+nlohmann::json summary_json(const Summary& s) { return {{"min", s.min}, {"p5", s.p5}, {"median", s.median}}; }
+
+GlPrimitive roots_primitive(const RootSet& roots) {
+  PrimitiveBuilder b("roots", GlMode::points);
+  b.attribute("POSITION", 3).attribute("NORMAL", 3).attribute("TANGENT", 4).attribute("_FACE", 1).attribute("_BARYCENTRIC", 3);
+  for (size_t i = 0; i < roots.size(); ++i) {
+    const auto &p = roots.position[i], &n = roots.normal[i], &t = roots.tangent[i], &w = roots.barycentric[i];
+    b.vertex({float(p.x()), float(p.y()), float(p.z()), float(n.x()), float(n.y()), float(n.z()), float(t.x()),
+              float(t.y()), float(t.z()), 1.f, float(roots.face[i]), float(w.x()), float(w.y()), float(w.z())});
+  }
+  GlPrimitive prim = b.finish();
+  prim.colour[0] = 0.9f, prim.colour[1] = 0.2f, prim.colour[2] = 0.1f;
+  return prim;
+}
+
+}  // namespace
+
+nlohmann::json manifest_json(const PreprocessRequest& req, const PreprocessResult& r) {
+  const auto& rp = req.roots;
+  const auto& hp = req.hairline;
+  int max_level = 0, min_level = 1 << 20;
+  for (int l : r.roots.level) max_level = std::max(max_level, l), min_level = std::min(min_level, l);
+  nlohmann::json timings = nlohmann::json::object();
+  double total = 0;
+  for (const auto& [stage, s] : r.timings_s) timings[stage] = s, total += s;
+  timings["total"] = total;
+  const MeshTopology head_topology = mesh_topology(r.imported.mesh);
+  return {
+      {"generator", std::string("hairlod scalp_tools ") + kVersion},
+      {"units", "m"},
+      {"frame", {{"up", "+Y"}, {"front", "+Z"},
+                 {"source_up", axis_name(req.import.frame.up)}, {"source_front", axis_name(req.import.frame.front)}}},
+      {"source", {{"path", std::filesystem::absolute(req.import.path).string()},
+                  {"sha256", sha256_file_hex(req.import.path)},
+                  {"units", unit_name(r.imported.report.units)},
+                  {"units_detected", r.imported.report.units_detected}}},
+      {"head", {{"vertices", r.imported.mesh.vertices.size()}, {"faces", r.imported.mesh.faces.size()},
+                {"components", head_topology.components}, {"border_edges", head_topology.border_edges},
+                {"isolated_faces", r.isolated.mesh.faces.size()}, {"cut_y_m", r.isolated.cut_y_m},
+                {"crown_m", {r.landmarks.crown.x(), r.landmarks.crown.y(), r.landmarks.crown.z()}},
+                {"cap_breadth_m", r.landmarks.cap_breadth_m}}},
+      {"scalp", {{"method", r.separated.method},
+                 {"faces", r.remeshed.mesh.faces.size()},
+                 {"vertices", r.remeshed.mesh.vertices.size()},
+                 {"area_m2", r.scalp_area_m2},
+                 {"boundary_loops", r.separated.boundary_loops},
+                 {"hausdorff_m", r.remeshed.hausdorff_m},
+                 {"target_edge_m", r.remeshed.target_edge_m},
+                 {"input_faces", r.separated.mesh.faces.size()},
+                 {"min_angle_deg", summary_json(r.scalp_quality.min_angle_deg)},
+                 {"input_min_angle_deg", summary_json(r.input_quality.min_angle_deg)},
+                 {"radius_ratio", {{"min", r.scalp_quality.radius_ratio.min}, {"median", r.scalp_quality.radius_ratio.median}}},
+                 {"input_radius_ratio", {{"min", r.input_quality.radius_ratio.min}, {"median", r.input_quality.radius_ratio.median}}}}},
+      {"roots", {{"count", r.roots.size()},
+                 {"scheme", subdivision_name(rp.scheme)},
+                 {"levels", {{"min", r.roots.size() ? min_level : 0}, {"max", max_level}}},
+                 {"area_m2", r.roots.area_m2},
+                 {"density_per_cm2", r.roots.area_m2 > 0 ? r.roots.size() / (r.roots.area_m2 * 1e4) : 0.0},
+                 {"nn_cv", r.root_uniformity.nn_cv},
+                 {"clark_evans", r.root_uniformity.clark_evans},
+                 {"min_dist_ratio", r.root_uniformity.min_dist_ratio},
+                 {"mean_nn_m", r.root_uniformity.mean_nn_m}}},
+      {"params", {{"units", req.import.units ? unit_name(*req.import.units) : "auto"},
+                  {"isolate_keep_depth", req.isolate.keep_depth},
+                  {"hairline", {{"front_depth", hp.front_depth}, {"back_depth", hp.back_depth},
+                                {"shape_exponent", hp.shape_exponent}, {"ear_depth", hp.ear_depth},
+                                {"ear_azimuth_rad", hp.ear_azimuth_rad}, {"ear_width_rad", hp.ear_width_rad}}},
+                  {"scalp_override", {{"mask", req.scalp_override.mask ? req.scalp_override.mask->string() : ""},
+                                      {"group", req.scalp_override.group.value_or("")},
+                                      {"faces", req.scalp_override.faces ? req.scalp_override.faces->string() : ""}}},
+                  {"remesh", {{"enabled", req.remesh_enabled}, {"target_edge_m", req.remesh.target_edge_m},
+                              {"target_faces", req.remesh.target_faces.value_or(0)},
+                              {"iterations", req.remesh.iterations}, {"relaxation_steps", req.remesh.relaxation_steps},
+                              {"angle_smoothing_iterations", req.remesh.angle_smoothing_iterations}}},
+                  {"roots", {{"scheme", subdivision_name(rp.scheme)}, {"density_per_cm2", rp.density_per_cm2},
+                             {"count", rp.count.value_or(0)}, {"uniform_level", rp.uniform_level.value_or(-1)},
+                             {"omit_hidden_depth", req.omit_hidden_depth.value_or(0)}}}}},
+      {"timings_s", timings},
+      {"warnings", r.imported.report.warnings},
+  };
+}
+
+void write_package(const std::filesystem::path& dir, const PreprocessResult& r, const nlohmann::json& manifest) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path target = fs::absolute(dir);
+  const fs::path staging = target.string() + ".partial-" + std::to_string(::getpid());
+  fs::remove_all(staging, ec);
+  try {
+    GlPrimitive head = triangle_mesh_primitive("head", r.imported.mesh);
+    GlPrimitive scalp = triangle_mesh_primitive("scalp", r.remeshed.mesh);
+    scalp.colour[0] = 0.35f, scalp.colour[1] = 0.22f, scalp.colour[2] = 0.12f;
+    head.colour[0] = 0.85f, head.colour[1] = 0.68f, head.colour[2] = 0.58f;
+    write_glb(staging / "head.glb", {head, scalp, roots_primitive(r.roots)});
+    write_file_atomically(staging / "manifest.json", manifest.dump(2) + "\n");
+  } catch (...) {
+    fs::remove_all(staging, ec);
+    throw;
+  }
+  const fs::path old = target.string() + ".old-" + std::to_string(::getpid());
+  if (fs::exists(target)) fs::rename(target, old, ec);
+  if (ec) fail(target, "cannot replace the existing package: " + ec.message());
+  fs::rename(staging, target, ec);
+  if (ec) fail(target, "cannot move the package into place: " + ec.message());
+  fs::remove_all(old, ec);
+}
+
+}  // namespace hairlod

@@ -1,0 +1,97 @@
+#include "scalp_tools/preprocess.h"
+
+#include <chrono>
+
+#include "core/error.h"
+#include "geometry/triangle_quality.h"
+
+namespace hairlod {
+namespace {
+
+class Stopwatch {
+ public:
+  double lap() {
+    const auto now = std::chrono::steady_clock::now();
+    const double s = std::chrono::duration<double>(now - last_).count();
+    last_ = now;
+    return s;
+  }
+
+ private:
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+
+TriangleQuality quality(const TriMesh& m) {
+  return {summarize(min_angles_deg(m)), summarize(radius_ratios(m))};
+}
+
+}  // namespace
+
+PreprocessResult preprocess(const PreprocessRequest& req, const Progress& progress) {
+  PreprocessResult r;
+  Stopwatch clock;
+  auto done = [&](const std::string& stage) {
+    const double s = clock.lap();
+    r.timings_s.emplace_back(stage, s);
+    if (progress) progress(stage, s);
+  };
+  const auto& path = req.import.path;
+
+  r.imported = import_mesh(req.import);
+  done("import");
+
+  const auto cap = cap_section(r.imported.mesh);
+  if (const std::string why = implausible_head(cap); !why.empty()) fail(path, "no plausible scalp: " + why);
+  r.landmarks = head_landmarks(r.imported.mesh, *cap);
+  r.isolated = isolate_head(r.imported.mesh, r.landmarks, req.isolate);
+  done("isolate");
+
+  const ScalpOverride& o = req.scalp_override;
+  try {
+    if (o.mask || o.group || o.faces) {
+      // Override indices and UVs refer to the imported mesh: select there,
+      // then keep only what lies on the isolated head.
+      const std::vector<int> chosen = select_scalp_faces(r.imported.mesh, o);
+      std::vector<char> on_head(r.imported.mesh.faces.size(), 0);
+      for (int f : r.isolated.source_face) on_head[f] = 1;
+      std::vector<int> faces;
+      for (int f : chosen)
+        if (on_head[f]) faces.push_back(f);
+      r.separated = scalp_from_faces(r.imported.mesh, faces, o.mask ? "mask" : o.group ? "group" : "faces");
+      r.input_quality = quality(r.separated.mesh);
+    } else {
+      // The input's own scalp triangles: what the paper used, and the input
+      // quality we report. The remesher gets the patch cut smoothly instead.
+      const ScalpPatch whole =
+          scalp_from_faces(r.isolated.mesh, hairline_faces(r.isolated.mesh, r.landmarks, req.hairline), "hairline-faces");
+      r.input_quality = quality(whole.mesh);
+      r.separated = req.remesh_enabled ? separate_scalp(r.isolated.mesh, r.landmarks, req.hairline) : whole;
+    }
+  } catch (const Error& e) {
+    fail(path, e.what());
+  }
+  done("separate");
+
+  if (req.remesh_enabled) {
+    r.remeshed = remesh_scalp(r.separated.mesh, req.remesh);
+  } else {
+    r.remeshed.mesh = r.separated.mesh;
+  }
+  r.scalp_quality = quality(r.remeshed.mesh);
+  r.scalp_area_m2 = surface_area(r.remeshed.mesh);
+  done("remesh");
+
+  RootParams rp = req.roots;
+  if (req.omit_hidden_depth) rp.omit_below_y_m = r.landmarks.crown.y() - *req.omit_hidden_depth * r.landmarks.cap_breadth_m;
+  try {
+    r.roots = place_roots(r.remeshed.mesh, rp);
+  } catch (const Error& e) {
+    fail(path, e.what());
+  }
+  done("roots");
+  r.root_uniformity = uniformity(r.roots.position, r.roots.area_m2);
+  done("uniformity");
+  return r;
+}
+
+}  // namespace hairlod

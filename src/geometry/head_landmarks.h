@@ -1,0 +1,33 @@
+#pragma once
+// Landmarks of a head mesh in the head frame, measured from horizontal
+// cross-sections taken from the top down (see detect_units.h): the crown and
+// the skull cap's breadth S. A sphere's section at depth d is 2 sqrt(d (D-d)),
+// wider than 2d above its equator and narrower below; the first depth d*
+// where the section is no wider than 2d is found on a head of any scale,
+// above the ears, and S = 2 d*. The vertical axis passes through the centre
+// of that section.
+#include <optional>
+#include <string>
+
+#include "geometry/hairline_model.h"
+#include "geometry/tri_mesh.h"
+
+namespace hairlod {
+
+struct CapSection {
+  double depth = 0;          // d*, below the mesh's top
+  double width = 0;          // X extent of the section there (~2 d*)
+  Eigen::Vector3d centre;    // centre of the section's X and Z extents, at its height
+  double top_width_ratio = 0;  // section width at 0.1 d* over 2 d*: 0.44 for a sphere, 1 for a box
+};
+
+// Nullopt when no section reaches the fixed point (a flat or degenerate mesh).
+std::optional<CapSection> cap_section(const TriMesh& mesh, int slices = 400);
+
+HeadLandmarks head_landmarks(const TriMesh& mesh, const CapSection& cap);
+
+// Why this mesh cannot be a human head in metres, or empty when it can:
+// its cap breadth outside 10-25 cm, or its top not rounded (a box, a plane).
+std::string implausible_head(const std::optional<CapSection>& cap);
+
+}  // namespace hairlod

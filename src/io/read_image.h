@@ -1,0 +1,19 @@
+#pragma once
+// Read an image (PNG, JPEG, BMP, TGA, ... through stb_image) as grey levels.
+#include <filesystem>
+#include <vector>
+
+namespace hairlod {
+
+struct GrayImage {
+  int width = 0, height = 0;
+  std::vector<float> pixels;  // row-major from the top row, 0 = black, 1 = white
+  // Nearest pixel at texture coordinate (u, v), (0, 0) being the image's
+  // bottom-left corner (the OpenGL and OBJ convention); u, v clamped to [0, 1].
+  float sample(float u, float v) const;
+};
+
+// Throws Error naming the file when it is not an image stb can read.
+GrayImage read_gray_image(const std::filesystem::path& path);
+
+}  // namespace hairlod
