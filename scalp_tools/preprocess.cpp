@@ -47,28 +47,39 @@ PreprocessResult preprocess(const PreprocessRequest& req, const Progress& progre
   done("isolate");
 
   const ScalpOverride& o = req.scalp_override;
-  try {
-    if (o.mask || o.group || o.faces) {
-      // Override indices and UVs refer to the imported mesh: select there,
-      // then keep only what lies on the isolated head.
-      const std::vector<int> chosen = select_scalp_faces(r.imported.mesh, o);
-      std::vector<char> on_head(r.imported.mesh.faces.size(), 0);
-      for (int f : r.isolated.source_face) on_head[f] = 1;
-      std::vector<int> faces;
-      for (int f : chosen)
-        if (on_head[f]) faces.push_back(f);
-      r.separated = scalp_from_faces(r.imported.mesh, faces, o.mask ? "mask" : o.group ? "group" : "faces");
-      r.input_quality = quality(r.separated.mesh);
-    } else {
-      // The input's own scalp triangles: what the paper used, and the input
-      // quality we report. The remesher gets the patch cut smoothly instead.
-      const ScalpPatch whole =
-          scalp_from_faces(r.isolated.mesh, hairline_faces(r.isolated.mesh, r.landmarks, req.hairline), "hairline-faces");
-      r.input_quality = quality(whole.mesh);
-      r.separated = req.remesh_enabled ? separate_scalp(r.isolated.mesh, r.landmarks, req.hairline) : whole;
+  // Scalp errors ("scalp: 2 boundary loops") are about the head file; override
+  // errors already name their own file.
+  auto about_head = [&](auto&& stage) {
+    try {
+      return stage();
+    } catch (const Error& e) {
+      fail(path, e.what());
     }
-  } catch (const Error& e) {
-    fail(path, e.what());
+  };
+  if (o.mask || o.group || o.faces) {
+    // Override indices and UVs refer to the imported mesh: select there,
+    // then keep only what lies on the isolated head.
+    const std::vector<int> chosen = select_scalp_faces(r.imported.mesh, o);
+    std::vector<char> on_head(r.imported.mesh.faces.size(), 0);
+    for (int f : r.isolated.source_face) on_head[f] = 1;
+    std::vector<int> faces;
+    for (int f : chosen)
+      if (on_head[f]) faces.push_back(f);
+    r.separated = about_head([&] {
+      return scalp_from_faces(r.imported.mesh, faces, o.mask ? "mask" : o.group ? "group" : "faces");
+    });
+    r.input_quality = quality(r.separated.mesh);
+  } else {
+    // The input's own scalp triangles: what the paper used, and the input
+    // quality we report. The remesher gets the patch cut smoothly instead.
+    const ScalpPatch whole = about_head([&] {
+      return scalp_from_faces(r.isolated.mesh, hairline_faces(r.isolated.mesh, r.landmarks, req.hairline),
+                              "hairline-faces");
+    });
+    r.input_quality = quality(whole.mesh);
+    r.separated = req.remesh_enabled
+                      ? about_head([&] { return separate_scalp(r.isolated.mesh, r.landmarks, req.hairline); })
+                      : whole;
   }
   done("separate");
 
@@ -83,11 +94,7 @@ PreprocessResult preprocess(const PreprocessRequest& req, const Progress& progre
 
   RootParams rp = req.roots;
   if (req.omit_hidden_depth) rp.omit_below_y_m = r.landmarks.crown.y() - *req.omit_hidden_depth * r.landmarks.cap_breadth_m;
-  try {
-    r.roots = place_roots(r.remeshed.mesh, rp);
-  } catch (const Error& e) {
-    fail(path, e.what());
-  }
+  r.roots = about_head([&] { return place_roots(r.remeshed.mesh, rp); });
   done("roots");
   r.root_uniformity = uniformity(r.roots.position, r.roots.area_m2);
   done("uniformity");

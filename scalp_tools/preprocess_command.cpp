@@ -34,12 +34,21 @@ struct Options {
   bool report = false;
 };
 
+constexpr const char* kBuiltinName = "synthetic head (built in)";
+
 // The built-in head, written where import can read it.
 std::filesystem::path builtin_head() {
   const auto path = std::filesystem::temp_directory_path() /
                     ("hairlod_synthetic_head_" + std::to_string(::getpid()) + ".obj");
   write_obj(make_synthetic_head(), path, "hairlod synthetic head (built in)");
   return path;
+}
+
+// Errors about the built-in head's temporary file name the head instead.
+[[noreturn]] void rethrow_naming(const Error& e, const std::filesystem::path& temp) {
+  std::string m = e.what();
+  if (const auto at = m.find(temp.string()); at != std::string::npos) m.replace(at, temp.string().size(), kBuiltinName);
+  throw Error(m);
 }
 
 PreprocessRequest request_from(const Options& o, const std::filesystem::path& input) {
@@ -129,13 +138,14 @@ void add_preprocess_command(CLI::App& app) {
       result = preprocess(req, [](const std::string& stage, double s) {
         std::fprintf(stderr, "preprocess: %-10s %7.3f s\n", stage.c_str(), s);
       });
-    } catch (...) {
-      if (builtin) std::filesystem::remove(input);
-      throw;
+    } catch (const Error& e) {
+      if (!builtin) throw;
+      std::filesystem::remove(input);
+      rethrow_naming(e, input);
     }
     nlohmann::json manifest = manifest_json(req, result);
     if (builtin) {
-      manifest["source"]["path"] = "builtin:synthetic_head";
+      manifest["source"]["path"] = kBuiltinName;
       std::filesystem::remove(input);
     }
     write_package(o->out, result, manifest);

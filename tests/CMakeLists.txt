@@ -10,6 +10,7 @@ add_executable(hairlod_tests
   src/io/test_import_mesh.cpp
   src/synth/test_synthetic_head.cpp
   scalp_tools/test_inspect_json.cpp
+  scalp_tools/test_preprocess_heads.cpp
 )
 target_include_directories(hairlod_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hairlod_tests PRIVATE scalp_tools_commands GTest::gtest_main hairlod_warnings)

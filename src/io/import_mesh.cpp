@@ -74,6 +74,7 @@ void flatten(const aiScene& scene, const aiNode& node, const Eigen::Matrix4d& pa
     }
     report.source_vertices += mesh.mNumVertices;
     const aiVector3D* uv = mesh.mTextureCoords[0];
+    report.has_uvs |= uv != nullptr;
     for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
       const aiFace& face = mesh.mFaces[f];
       if (face.mNumIndices != 3) {
@@ -120,6 +121,7 @@ TriMesh read_with_assimp(const std::filesystem::path& path, ImportReport& report
     fail(path, std::string("malformed mesh: ") + e.what());
   }
   report.source_faces = static_cast<long long>(mesh.faces.size());
+  if (!report.has_uvs) mesh.corner_uv.clear();  // no texture coordinates anywhere: none at all
   return mesh;
 }
 

@@ -28,6 +28,7 @@ struct ImportReport {
   long long merged_vertices = 0;
   long long degenerate_faces = 0;
   long long skipped_primitives = 0; // points and lines in the file
+  bool has_uvs = false;             // some part has texture coordinates (corner_uv is empty otherwise)
   std::vector<std::string> warnings;
 };
 

@@ -65,3 +65,33 @@ foreach(case
   cli_test(bad_input.${file} 2 "${file}: .*${message}" 2 ${SCALP} inspect ${BAD}/${file})
   set_tests_properties(cli.bad_input.${file} PROPERTIES FIXTURES_REQUIRED bad_inputs)
 endforeach()
+
+# Preprocess: the package, and heads with no plausible scalp, bad overrides
+# and requests: one line, exit 2, no package written.
+set(PKG ${CMAKE_CURRENT_BINARY_DIR}/packages)
+cli_test(preprocess.help 0 "--scheme.*--omit-hidden.*--mask" 5 ${SCALP} preprocess --help)
+cli_test(preprocess.synthetic 0 "roots: [0-9]+ .*wrote" 60
+         ${SCALP} preprocess --input ${HAIRLOD_SYNTHETIC_HEAD} --out ${PKG}/synthetic)
+cli_test(preprocess.scan_by_group_is_refused_when_unknown 2 "--scalp-group 'crown'.*Group" 20
+         ${SCALP} preprocess --input ${LPS} --scalp-group crown --out ${PKG}/bad_group)
+set(bad_preprocess
+  "cube=no plausible scalp: top is flat=${BAD}/cube.obj"
+  "flat_plane=no plausible scalp: no rounded top=${BAD}/flat_plane.obj"
+  "sphere_10m=skull cap breadth 10 m.*--units=${BAD}/sphere_10m.obj --units m"
+  "open_head=2 boundary loops=${BAD}/open_head.obj"
+  "nonmanifold_head=non-manifold=${BAD}/nonmanifold_head.obj"
+  "mask_not_image=mask_not_image.png: not a readable image=${LPS} --mask ${BAD}/mask_not_image.png"
+  "mask_too_small=mask_4x4.pgm: mask is 4x4=${LPS} --mask ${BAD}/mask_4x4.pgm"
+  "mask_without_uvs=needs texture coordinates=${HAIRLOD_SYNTHETIC_HEAD} --mask ${BAD}/mask_4x4.pgm"
+  "unknown_group=no such group or material .*scalp, skin=${HAIRLOD_SYNTHETIC_HEAD} --scalp-group nosuch"
+  "too_many_roots=59[0-9]+ requested, more than the limit of 10000000=${HAIRLOD_SYNTHETIC_HEAD} --density 100000")
+foreach(case ${bad_preprocess})
+  string(REPLACE "=" ";" parts "${case}")
+  list(GET parts 0 name)
+  list(GET parts 1 message)
+  list(GET parts 2 args)
+  separate_arguments(args UNIX_COMMAND "${args}")
+  cli_test(bad_preprocess.${name} 2 "${message}" 30 ${SCALP} preprocess --input ${args} --out ${PKG}/bad_${name})
+  set_tests_properties(cli.bad_preprocess.${name} PROPERTIES
+    FIXTURES_REQUIRED bad_inputs ENVIRONMENT "EXPECT_ABSENT=${PKG}/bad_${name}")
+endforeach()
