@@ -3,26 +3,33 @@
 # CGAL lives in two translation units under cgal/ (each costs ~30 s to compile).
 add_library(scalp_cgal STATIC
   cgal/remesh_scalp.cpp
+  cgal/sample_surface.cpp
 )
 target_include_directories(scalp_cgal PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(scalp_cgal PUBLIC hairlod_core PRIVATE CGAL::CGAL hairlod_warnings)
 
 add_library(scalp_tools_commands STATIC
+  builtin_head.cpp
   frame_options.cpp
   inspect_command.cpp
   isolate_head.cpp
   package.cpp
   place_roots.cpp
+  poisson_disk.cpp
   preprocess.cpp
   preprocess_command.cpp
+  quality_report.cpp
   root_uniformity.cpp
   separate_scalp.cpp
+  study_roots.cpp
+  study_roots_command.cpp
   synth_head_command.cpp
 )
 target_include_directories(scalp_tools_commands PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(scalp_tools_commands
   PUBLIC hairlod_core scalp_cgal CLI11::CLI11 nlohmann_json::nlohmann_json
   PRIVATE hairlod_warnings)
+target_compile_definitions(scalp_tools_commands PRIVATE HAIRLOD_ASSETS_DEFAULT="${HAIRLOD_ASSETS_DEFAULT}")
 
 add_executable(scalp_tools main.cpp)
 target_link_libraries(scalp_tools PRIVATE scalp_tools_commands hairlod_warnings)

@@ -68,7 +68,7 @@ PreprocessResult preprocess(const PreprocessRequest& req, const Progress& progre
     r.separated = about_head([&] {
       return scalp_from_faces(r.imported.mesh, faces, o.mask ? "mask" : o.group ? "group" : "faces");
     });
-    r.input_quality = quality(r.separated.mesh);
+    r.input_scalp = r.separated.mesh;
   } else {
     // The input's own scalp triangles: what the paper used, and the input
     // quality we report. The remesher gets the patch cut smoothly instead.
@@ -76,11 +76,12 @@ PreprocessResult preprocess(const PreprocessRequest& req, const Progress& progre
       return scalp_from_faces(r.isolated.mesh, hairline_faces(r.isolated.mesh, r.landmarks, req.hairline),
                               "hairline-faces");
     });
-    r.input_quality = quality(whole.mesh);
+    r.input_scalp = whole.mesh;
     r.separated = req.remesh_enabled
                       ? about_head([&] { return separate_scalp(r.isolated.mesh, r.landmarks, req.hairline); })
                       : whole;
   }
+  r.input_quality = quality(r.input_scalp);
   done("separate");
 
   if (req.remesh_enabled) {

@@ -37,6 +37,7 @@ struct PreprocessResult {
   ImportResult imported;
   HeadLandmarks landmarks;
   IsolatedHead isolated;
+  TriMesh input_scalp;      // the input's own scalp triangles (whole faces), for input quality
   ScalpPatch separated;     // before remeshing
   RemeshResult remeshed;    // mesh == separated.mesh when remeshing is off
   RootSet roots;

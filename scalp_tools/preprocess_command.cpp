@@ -3,13 +3,13 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
-#include <unistd.h>
+#include <optional>
 
 #include "core/error.h"
-#include "io/write_obj.h"
 #include "scalp_tools/frame_options.h"
 #include "scalp_tools/package.h"
-#include "synth/synthetic_head.h"
+#include "scalp_tools/quality_report.h"
+#include "scalp_tools/builtin_head.h"
 
 namespace hairlod {
 namespace {
@@ -34,20 +34,10 @@ struct Options {
   bool report = false;
 };
 
-constexpr const char* kBuiltinName = "synthetic head (built in)";
-
-// The built-in head, written where import can read it.
-std::filesystem::path builtin_head() {
-  const auto path = std::filesystem::temp_directory_path() /
-                    ("hairlod_synthetic_head_" + std::to_string(::getpid()) + ".obj");
-  write_obj(make_synthetic_head(), path, "hairlod synthetic head (built in)");
-  return path;
-}
-
 // Errors about the built-in head's temporary file name the head instead.
 [[noreturn]] void rethrow_naming(const Error& e, const std::filesystem::path& temp) {
   std::string m = e.what();
-  if (const auto at = m.find(temp.string()); at != std::string::npos) m.replace(at, temp.string().size(), kBuiltinName);
+  if (const auto at = m.find(temp.string()); at != std::string::npos) m.replace(at, temp.string().size(), kBuiltinHeadName);
   throw Error(m);
 }
 
@@ -129,9 +119,12 @@ void add_preprocess_command(CLI::App& app) {
   auto* group = cmd->add_option("--scalp-group", o->group, "Scalp = faces of this group or material name")->excludes(mask);
   cmd->add_option("--scalp-face-list", o->face_list, "Scalp = faces listed in this file (indices as inspect counts)")
       ->excludes(mask)->excludes(group);
+  cmd->add_flag("--report", o->report, "Also write DIR/quality.png: angle histograms, roots seen from the top and back");
   cmd->callback([o] {
     const bool builtin = o->input == "synthetic";
-    const std::filesystem::path input = builtin ? builtin_head() : std::filesystem::path(o->input);
+    std::optional<BuiltinHeadFile> head;
+    if (builtin) head.emplace();
+    const std::filesystem::path input = builtin ? head->path() : std::filesystem::path(o->input);
     const PreprocessRequest req = request_from(*o, input);
     PreprocessResult result;
     try {
@@ -140,17 +133,17 @@ void add_preprocess_command(CLI::App& app) {
       });
     } catch (const Error& e) {
       if (!builtin) throw;
-      std::filesystem::remove(input);
       rethrow_naming(e, input);
     }
     nlohmann::json manifest = manifest_json(req, result);
-    if (builtin) {
-      manifest["source"]["path"] = kBuiltinName;
-      std::filesystem::remove(input);
-    }
+    if (builtin) manifest["source"]["path"] = kBuiltinHeadName;
     write_package(o->out, result, manifest);
     for (const auto& w : result.imported.report.warnings) std::cerr << "warning: " << w << "\n";
     print_summary(manifest, o->out);
+    if (o->report) {
+      write_quality_report(o->out, result, manifest["source"]["path"].get<std::string>());
+      std::printf("wrote %s/quality.png\n", o->out.c_str());
+    }
   });
 }
 

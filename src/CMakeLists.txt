@@ -19,6 +19,7 @@ add_library(hairlod_core STATIC
   io/import_mesh.cpp
   io/precheck_file.cpp
   io/read_image.cpp
+  io/run_plot.cpp
   io/write_obj.cpp
   synth/synthetic_head.cpp
 )
@@ -26,3 +27,5 @@ target_include_directories(hairlod_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hairlod_core
   PUBLIC Eigen3::Eigen
   PRIVATE assimp::assimp PkgConfig::STB TinyGLTF::TinyGLTF hairlod_warnings)
+target_compile_definitions(hairlod_core PRIVATE
+  HAIRLOD_PLOT_SCRIPT_DEFAULT="${CMAKE_CURRENT_SOURCE_DIR}/plot/plot.py")

@@ -3,17 +3,22 @@
 include(GoogleTest)
 
 add_executable(hairlod_tests
+  src/core/test_sha256.cpp
+  src/geometry/test_cut_level_set.cpp
   src/geometry/test_detect_units.cpp
   src/geometry/test_head_frame.cpp
+  src/geometry/test_mesh_cleanup.cpp
   src/geometry/test_mesh_topology.cpp
   src/geometry/test_weld_vertices.cpp
   src/io/test_import_mesh.cpp
   src/synth/test_synthetic_head.cpp
   scalp_tools/test_inspect_json.cpp
+  scalp_tools/test_package.cpp
   scalp_tools/test_preprocess_heads.cpp
+  scalp_tools/test_root_uniformity.cpp
 )
 target_include_directories(hairlod_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hairlod_tests PRIVATE scalp_tools_commands GTest::gtest_main hairlod_warnings)
+target_link_libraries(hairlod_tests PRIVATE scalp_tools_commands TinyGLTF::TinyGLTF GTest::gtest_main hairlod_warnings)
 target_compile_definitions(hairlod_tests PRIVATE
   HAIRLOD_ASSETS_DEFAULT="${HAIRLOD_ASSETS_DEFAULT}"
   HAIRLOD_ASSIMP_MODELS_DEFAULT="${HAIRLOD_ASSIMP_MODELS}"

@@ -3,6 +3,7 @@
 // consumes. Units are metres and the frame is the head frame (+Y up, +Z
 // front) once import has run.
 #include <Eigen/Core>
+#include <Eigen/Geometry>  // cross products everywhere a mesh is used
 #include <string>
 #include <vector>
 
