@@ -6,7 +6,8 @@ add_library(scalp_cgal STATIC
   cgal/sample_surface.cpp
 )
 target_include_directories(scalp_cgal PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(scalp_cgal PUBLIC hairlod_core PRIVATE CGAL::CGAL hairlod_warnings)
+find_package(Threads REQUIRED)
+target_link_libraries(scalp_cgal PUBLIC hairlod_core PRIVATE CGAL::CGAL Threads::Threads hairlod_warnings)
 
 add_library(scalp_tools_commands STATIC
   builtin_head.cpp

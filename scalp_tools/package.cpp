@@ -58,6 +58,7 @@ nlohmann::json manifest_json(const PreprocessRequest& req, const PreprocessResul
                  {"area_m2", r.scalp_area_m2},
                  {"boundary_loops", r.separated.boundary_loops},
                  {"hausdorff_m", r.remeshed.hausdorff_m},
+                 {"hausdorff_error_bound_m", req.remesh_enabled ? kHausdorffErrorBound_m : 0.0},
                  {"target_edge_m", r.remeshed.target_edge_m},
                  {"input_faces", r.separated.mesh.faces.size()},
                  {"min_angle_deg", summary_json(r.scalp_quality.min_angle_deg)},

@@ -19,10 +19,12 @@ struct RemeshParams {
   int angle_smoothing_iterations = 3;  // 0 disables
 };
 
+inline constexpr double kHausdorffErrorBound_m = 1e-5;
+
 struct RemeshResult {
   TriMesh mesh;
   double target_edge_m = 0;
-  double hausdorff_m = 0;  // symmetric, remeshed vs input scalp (CGAL bounded-error, bound 1e-5 m)
+  double hausdorff_m = 0;  // symmetric, remeshed vs input scalp (CGAL bounded-error, within kHausdorffErrorBound_m)
   long long border_collapses = 0;
   long long flips = 0;
 };

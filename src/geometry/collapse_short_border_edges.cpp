@@ -9,12 +9,16 @@
 namespace hairlod {
 namespace {
 
-// One collapse of the shortest eligible border edge; false when none is left.
-bool collapse_one(TriMesh& m, double min_length) {
+// One pass: collapses the eligible edges, shortest first, skipping any whose
+// neighbourhood an earlier collapse of the pass changed. Returns the count.
+long long collapse_pass(TriMesh& m, double min_length) {
   std::map<std::pair<int, int>, int> directed;  // (a, b) -> face
   for (int f = 0; f < static_cast<int>(m.faces.size()); ++f)
     for (int k = 0; k < 3; ++k) directed[{m.faces[f][k], m.faces[f][(k + 1) % 3]}] = f;
   std::vector<std::set<int>> neighbours(m.vertices.size());
+  std::vector<std::vector<int>> faces_of(m.vertices.size());
+  for (int f = 0; f < static_cast<int>(m.faces.size()); ++f)
+    for (int k = 0; k < 3; ++k) faces_of[m.faces[f][k]].push_back(f);
   for (const auto& [e, f] : directed) neighbours[e.first].insert(e.second), neighbours[e.second].insert(e.first);
   std::map<int, int> border_next, border_prev;
   for (const auto& [e, f] : directed)
@@ -32,8 +36,12 @@ bool collapse_one(TriMesh& m, double min_length) {
     if ((border_edge || spoke) && len < min_length) candidates.push_back({len, {a, b}});
   }
   std::sort(candidates.begin(), candidates.end());
+  std::vector<char> touched(m.vertices.size(), 0);
+  std::vector<char> dead(m.faces.size(), 0);
+  long long done = 0;
   for (const auto& [len, ab] : candidates) {
     const auto [a, b] = ab;
+    if (touched[a] || touched[b]) continue;
     const bool border_edge = on_border[a] && on_border[b];
     std::vector<int> common;
     std::set_intersection(neighbours[a].begin(), neighbours[a].end(), neighbours[b].begin(), neighbours[b].end(),
@@ -52,7 +60,8 @@ bool collapse_one(TriMesh& m, double min_length) {
     drop = keep == a ? b : a;
     // No face around `drop` may turn over when it moves onto `keep`.
     bool ok = true;
-    for (const auto& t : m.faces) {
+    for (int f : faces_of[drop]) {
+      const auto& t = m.faces[f];
       int at = -1;
       for (int k = 0; k < 3; ++k) at = t[k] == drop ? k : at;
       if (at < 0 || t[0] == keep || t[1] == keep || t[2] == keep) continue;
@@ -63,26 +72,34 @@ bool collapse_one(TriMesh& m, double min_length) {
       if (after.dot(before) <= 0.2 * before.norm() * after.norm()) ok = false;
     }
     if (!ok) continue;
-    std::vector<int> kept;
-    for (int f = 0; f < static_cast<int>(m.faces.size()); ++f) {
+    for (int f : faces_of[drop]) {
       auto& t = m.faces[f];
-      const bool has_a = t[0] == a || t[1] == a || t[2] == a, has_b = t[0] == b || t[1] == b || t[2] == b;
-      if (has_a && has_b) continue;  // the faces on (a, b)
+      if (t[0] == keep || t[1] == keep || t[2] == keep) {
+        dead[f] = 1;  // the faces on (a, b)
+        continue;
+      }
       for (int k = 0; k < 3; ++k)
         if (t[k] == drop) t[k] = keep;
-      kept.push_back(f);
     }
-    m = submesh(m, kept);
-    return true;
+    // The 1-rings of a and b changed: nothing near them collapses again this pass.
+    for (int v : {a, b})
+      for (int n : neighbours[v]) touched[n] = 1;
+    touched[a] = touched[b] = 1;
+    ++done;
   }
-  return false;
+  if (done == 0) return 0;
+  std::vector<int> kept;
+  for (int f = 0; f < static_cast<int>(m.faces.size()); ++f)
+    if (!dead[f]) kept.push_back(f);
+  m = submesh(m, kept);
+  return done;
 }
 
 }  // namespace
 
 long long collapse_short_border_edges(TriMesh& mesh, double min_length) {
   long long n = 0;
-  while (collapse_one(mesh, min_length)) ++n;
+  for (long long pass = collapse_pass(mesh, min_length); pass > 0; pass = collapse_pass(mesh, min_length)) n += pass;
   return n;
 }
 

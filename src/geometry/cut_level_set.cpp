@@ -5,11 +5,26 @@
 
 namespace hairlod {
 
-TriMesh cut_level_set(const TriMesh& mesh, const std::vector<double>& value, std::vector<int>* source_face) {
+TriMesh cut_level_set(const TriMesh& mesh, std::vector<double> value, double snap_fraction, std::vector<int>* source_face) {
+  // Snap: a crossing at parameter t < snap_fraction from vertex a moves onto a.
+  std::vector<char> snap(value.size(), 0);
+  for (const auto& f : mesh.faces)
+    for (int k = 0; k < 3; ++k) {
+      const int a = f[k], b = f[(k + 1) % 3];
+      if ((value[a] > 0) == (value[b] > 0) || value[a] == value[b]) continue;
+      const double t = value[a] / (value[a] - value[b]);
+      if (t < snap_fraction) snap[a] = 1;
+      if (t > 1 - snap_fraction) snap[b] = 1;
+    }
+  for (size_t v = 0; v < value.size(); ++v)
+    if (snap[v]) value[v] = 0;
+
   TriMesh out;
   out.parts = mesh.parts;
   out.vertices = mesh.vertices;  // compacted at the end
-  auto positive = [&](int v) { return value[v] >= -1e-12; };
+  // Zero-valued vertices lie on the cut: kept, and no crossing is made next to them.
+  auto positive = [&](int v) { return value[v] >= 0; };
+  auto crosses = [&](int a, int b) { return (value[a] > 0 && value[b] < 0) || (value[a] < 0 && value[b] > 0); };
   std::unordered_map<unsigned long long, int> crossing;
   auto cross = [&](int a, int b) {
     const auto key = (static_cast<unsigned long long>(std::min(a, b)) << 32) | static_cast<unsigned>(std::max(a, b));
@@ -28,7 +43,7 @@ TriMesh cut_level_set(const TriMesh& mesh, const std::vector<double>& value, std
     for (int k = 0; k < 3; ++k) {
       const int a = mesh.faces[f][k], b = mesh.faces[f][(k + 1) % 3];
       if (positive(a)) poly[n++] = a;
-      if (positive(a) != positive(b)) poly[n++] = cross(a, b);
+      if (crosses(a, b)) poly[n++] = cross(a, b);
     }
     for (int i = 1; i + 1 < n; ++i) {
       out.faces.emplace_back(poly[0], poly[i], poly[i + 1]);

@@ -106,7 +106,10 @@ TriMesh read_with_assimp(const std::filesystem::path& path, ImportReport& report
   const aiScene* scene = nullptr;
   {
     LogCapture capture(log);
-    scene = importer.ReadFile(path.string(), aiProcess_Triangulate);
+    // assimp mis-resolves some relative paths with '..' ("File read error"): give it a clean one.
+    std::error_code ec;
+    const std::filesystem::path clean = std::filesystem::weakly_canonical(path, ec);
+    scene = importer.ReadFile((ec ? path : clean).string(), aiProcess_Triangulate);
   }
   if (!scene || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) || !scene->mRootNode) {
     std::string why = importer.GetErrorString();

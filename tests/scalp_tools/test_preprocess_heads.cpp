@@ -64,7 +64,7 @@ void expect_good_scalp(const PreprocessResult& r, const std::string& name) {
   const std::vector<double> angles = min_angles_deg(r.remeshed.mesh);
   EXPECT_GE(*std::min_element(angles.begin(), angles.end()), 20.0);
   EXPECT_GE(std::count_if(angles.begin(), angles.end(), [](double a) { return a >= 30; }), 0.95 * angles.size());
-  EXPECT_LT(r.remeshed.hausdorff_m, 0.5e-3);
+  EXPECT_LT(r.remeshed.hausdorff_m + kHausdorffErrorBound_m, 0.5e-3);
   // Landmarks: crown in, face and ears out.
   const Landmarks l = find_landmarks(r);
   std::printf("%s: scalp %.0f cm2, min angle %.1f, p5 %.1f, Hausdorff %.3f mm; distance to scalp: crown %.1f mm, "

@@ -32,8 +32,10 @@ TEST(CutLevelSet, SphericalCapHasTheAnalyticAreaAndOneBoundaryLoop) {
     EXPECT_EQ(boundary_loops(cap).size(), 1u);
     EXPECT_EQ(mesh_topology(cap).euler_characteristic(), 1);
     EXPECT_EQ(mesh_topology(cap).nonmanifold_edges, 0);
+    // The boundary is on the level set, or a snapped vertex within 0.2 of an edge (~0.02 here) of it.
     for (const auto& loop : boundary_loops(cap))
-      for (int v : loop) ASSERT_NEAR(cap.vertices[v].y(), h, 1e-12);  // the boundary is on the level set
+      for (int v : loop) ASSERT_NEAR(cap.vertices[v].y(), h, 0.2 * 0.025);
+    EXPECT_GT(summarize(min_angles_deg(cap)).min, 5.0);  // no slivers from the cut
   }
 }
 
