@@ -21,7 +21,7 @@ DEMO_OUT := results/demo
 all: build
 
 help:
-	@echo "make demo   install dependencies, build, inspect the built-in synthetic head"
+	@echo "make demo   install dependencies, build, inspect and preprocess the built-in synthetic head"
 	@echo "make test   install dependencies, build, run every test (ctest)"
 	@echo "make deps   install the Debian packages listed in this Makefile (apt-get)"
 	@echo "make build  configure and build into $(BUILD_DIR)/ (PRESET=$(PRESET))"
@@ -47,11 +47,15 @@ build: configure
 # The built-in default head is generated at build time into $(BUILD_DIR)/assets/.
 DEFAULT_HEAD := $(BUILD_DIR)/assets/synthetic_head.obj
 
+# The package itself (a few MB) stays in the build tree; its manifest and
+# quality picture are the committed results.
 demo: build
 	@mkdir -p $(DEMO_OUT)
 	$(BUILD_DIR)/bin/scalp_tools inspect $(DEFAULT_HEAD)
 	$(BUILD_DIR)/bin/scalp_tools inspect $(DEFAULT_HEAD) --json > $(DEMO_OUT)/inspect_synthetic_head.json
-	@echo "demo: wrote $(DEMO_OUT)/inspect_synthetic_head.json"
+	$(BUILD_DIR)/bin/scalp_tools preprocess --input $(DEFAULT_HEAD) --out $(BUILD_DIR)/demo/package --report
+	cp $(BUILD_DIR)/demo/package/manifest.json $(BUILD_DIR)/demo/package/quality.png $(DEMO_OUT)/
+	@echo "demo: package in $(BUILD_DIR)/demo/package; manifest.json and quality.png in $(DEMO_OUT)/"
 
 test: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)

@@ -2,6 +2,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <iterator>
+#include <numeric>
+#include <random>
+
 #include "geometry/triangle_quality.h"
 #include "io/atomic_write.h"
 #include "io/run_plot.h"
@@ -9,11 +14,18 @@
 namespace hairlod {
 namespace {
 
-// At most `limit` points, evenly strided.
+// At most `limit` points, a seeded random subset (a stride would alias with
+// the face order of the roots and draw false gaps).
 nlohmann::json points(const std::vector<Eigen::Vector3d>& p, size_t limit) {
+  std::vector<size_t> index(p.size());
+  std::iota(index.begin(), index.end(), size_t{0});
+  if (index.size() > limit) {
+    std::vector<size_t> chosen;
+    std::sample(index.begin(), index.end(), std::back_inserter(chosen), limit, std::mt19937(1));
+    index.swap(chosen);
+  }
   nlohmann::json out = nlohmann::json::array();
-  const size_t step = std::max<size_t>(1, p.size() / limit);
-  for (size_t i = 0; i < p.size(); i += step) out.push_back({p[i].x(), p[i].y(), p[i].z()});
+  for (size_t i : index) out.push_back({p[i].x(), p[i].y(), p[i].z()});
   return out;
 }
 

@@ -95,3 +95,9 @@ foreach(case ${bad_preprocess})
   set_tests_properties(cli.bad_preprocess.${name} PROPERTIES
     FIXTURES_REQUIRED bad_inputs ENVIRONMENT "EXPECT_ABSENT=${PKG}/bad_${name}")
 endforeach()
+
+# The study and the report run end to end (small), and draw their charts.
+cli_test(study_roots.small 0 "wrote .*uniformity.png" 120
+         ${SCALP} study-roots --out ${PKG}/study --max-level 1 --max-baseline-count 20000 --synthetic-subdivisions 3)
+cli_test(preprocess.report 0 "wrote .*quality.png" 60
+         ${SCALP} preprocess --input ${HAIRLOD_SYNTHETIC_HEAD} --roots 2000 --report --out ${PKG}/report)
