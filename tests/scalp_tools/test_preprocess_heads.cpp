@@ -8,6 +8,7 @@
 #include <fstream>
 #include <random>
 
+#include "core/error.h"
 #include "geometry/mesh_topology.h"
 #include "geometry/triangle_quality.h"
 #include "support/test_paths.h"
@@ -190,4 +191,42 @@ TEST(PreprocessHeads, GroupAndFaceListOverridesChooseTheSameScalp) {
   PreprocessRequest automatic = by_group;
   automatic.scalp_override = {};
   EXPECT_NEAR(preprocess(automatic).scalp_area_m2, g.scalp_area_m2, 0.01 * g.scalp_area_m2);
+}
+
+TEST(PreprocessHeads, OmitHiddenDropsRootsLowOnTheHead) {
+  PreprocessRequest req;
+  req.import.path = test::synthetic_head_obj();
+  req.roots.count = 20000;
+  const PreprocessResult all = preprocess(req);
+  req.omit_hidden_depth = 0.9;
+  const PreprocessResult visible = preprocess(req);
+  const double floor_y = visible.landmarks.crown.y() - 0.9 * visible.landmarks.cap_breadth_m;
+  EXPECT_NEAR(static_cast<double>(visible.roots.size()), 20000, 400);  // the count goes to what is visible
+  EXPECT_LT(visible.roots.area_m2, 0.9 * all.roots.area_m2);
+  for (size_t i = 0; i < visible.roots.size(); ++i) ASSERT_GT(visible.roots.position[i].y(), floor_y - 0.005);
+  double lowest = 1e9;
+  for (const auto& p : all.roots.position) lowest = std::min(lowest, p.y());
+  EXPECT_LT(lowest, floor_y - 0.01);  // without the option, roots do go that low
+}
+
+TEST(PreprocessHeads, UvMaskChoosesTheScalp) {
+  ASSERT_TRUE(test::have(test::lee_perry_smith()));
+  const auto dir = test::temp_dir("mask");
+  auto write_pgm = [&](const std::string& name, unsigned char level) {
+    std::ofstream out(dir / name, std::ios::binary);
+    out << "P5\n32 32\n255\n" << std::string(32 * 32, static_cast<char>(level));
+    return dir / name;
+  };
+  PreprocessRequest req;
+  req.import.path = test::lee_perry_smith();
+  req.roots.count = 1000;
+  req.remesh_enabled = false;
+  req.scalp_override.mask = write_pgm("white.pgm", 255);
+  const PreprocessResult white = preprocess(req);
+  EXPECT_EQ(white.separated.method, "mask");
+  EXPECT_EQ(white.separated.boundary_loops, 1);
+  // All white: every face of the isolated head, more than the hairline's scalp.
+  EXPECT_EQ(white.separated.mesh.faces.size(), white.isolated.mesh.faces.size());
+  req.scalp_override.mask = write_pgm("black.pgm", 0);
+  EXPECT_THROW(preprocess(req), Error);
 }
