@@ -17,22 +17,8 @@ IsolatedHead isolate_head(const TriMesh& mesh, const HeadLandmarks& head, const 
       above.push_back(f);
   }
   const TriMesh upper = submesh(mesh, above);
-  // The piece holding the crown: the face with the highest vertex.
-  int top_face = 0;
-  double top = -1e300;
-  for (int f = 0; f < static_cast<int>(upper.faces.size()); ++f)
-    for (int k = 0; k < 3; ++k)
-      if (upper.vertices[upper.faces[f][k]].y() > top) {
-        top = upper.vertices[upper.faces[f][k]].y();
-        top_face = f;
-      }
-  const std::vector<int> comp = face_components(upper);
-  std::vector<int> keep;
-  for (int f = 0; f < static_cast<int>(upper.faces.size()); ++f)
-    if (comp[f] == comp[top_face]) {
-      keep.push_back(f);
-      out.source_face.push_back(above[f]);
-    }
+  const std::vector<int> keep = top_component_faces(upper);
+  for (int f : keep) out.source_face.push_back(above[f]);
   out.mesh = submesh(upper, keep);
   return out;
 }

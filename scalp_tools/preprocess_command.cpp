@@ -6,10 +6,10 @@
 #include <optional>
 
 #include "core/error.h"
+#include "scalp_tools/builtin_head.h"
 #include "scalp_tools/frame_options.h"
 #include "scalp_tools/package.h"
 #include "scalp_tools/quality_report.h"
-#include "scalp_tools/builtin_head.h"
 
 namespace hairlod {
 namespace {
@@ -24,7 +24,7 @@ struct Options {
   int remesh_iterations = RemeshParams{}.iterations;
   int relaxation_steps = RemeshParams{}.relaxation_steps;
   int smoothing_iterations = RemeshParams{}.angle_smoothing_iterations;
-  double density = 150;
+  double density = RootParams{}.density_per_cm2;
   long long roots = 0;
   int level = -1;
   std::string scheme = "midpoint";

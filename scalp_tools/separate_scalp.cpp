@@ -17,20 +17,8 @@ namespace {
 // The component holding the highest vertex, with one boundary loop required.
 ScalpPatch crown_piece(const TriMesh& mesh, std::string method) {
   if (mesh.faces.empty()) throw Error("scalp: no face is on the scalp (" + method + ")");
-  const std::vector<int> comp = face_components(mesh);
-  int top_face = 0;
-  double top = -1e300;
-  for (int f = 0; f < static_cast<int>(mesh.faces.size()); ++f)
-    for (int k = 0; k < 3; ++k)
-      if (mesh.vertices[mesh.faces[f][k]].y() > top) {
-        top = mesh.vertices[mesh.faces[f][k]].y();
-        top_face = f;
-      }
-  std::vector<int> keep;
-  for (int f = 0; f < static_cast<int>(mesh.faces.size()); ++f)
-    if (comp[f] == comp[top_face]) keep.push_back(f);
   ScalpPatch patch;
-  patch.mesh = submesh(mesh, keep);
+  patch.mesh = submesh(mesh, top_component_faces(mesh));
   patch.method = std::move(method);
   const MeshTopology t = mesh_topology(patch.mesh);
   if (t.nonmanifold_edges > 0)

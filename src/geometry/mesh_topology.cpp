@@ -49,6 +49,23 @@ std::vector<int> face_components(const TriMesh& mesh) {
   return id;
 }
 
+std::vector<int> top_component_faces(const TriMesh& mesh) {
+  int top_face = -1;
+  double top = -1e300;
+  for (int f = 0; f < static_cast<int>(mesh.faces.size()); ++f)
+    for (int k = 0; k < 3; ++k)
+      if (mesh.vertices[mesh.faces[f][k]].y() > top) {
+        top = mesh.vertices[mesh.faces[f][k]].y();
+        top_face = f;
+      }
+  std::vector<int> keep;
+  if (top_face < 0) return keep;
+  const std::vector<int> comp = face_components(mesh);
+  for (int f = 0; f < static_cast<int>(mesh.faces.size()); ++f)
+    if (comp[f] == comp[top_face]) keep.push_back(f);
+  return keep;
+}
+
 std::vector<std::vector<int>> boundary_loops(const TriMesh& mesh) {
   // A border edge is a directed half-edge whose twin is missing.
   std::unordered_map<unsigned long long, int> count;

@@ -21,6 +21,10 @@ MeshTopology mesh_topology(const TriMesh& mesh);
 // Component id (0..n-1) of each face, faces joined through shared edges.
 std::vector<int> face_components(const TriMesh& mesh);
 
+// Faces of the component that holds the highest vertex (max Y): the crown's
+// piece of a head in the head frame. Empty for an empty mesh.
+std::vector<int> top_component_faces(const TriMesh& mesh);
+
 // Closed loops of border edges, each a list of vertex indices in order.
 // Throws Error when the border is not a set of simple loops (a non-manifold vertex).
 std::vector<std::vector<int>> boundary_loops(const TriMesh& mesh);
