@@ -7,7 +7,7 @@ DEBIAN_PACKAGES := \
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev \
   libeigen3-dev libfcl-dev libccd-dev libassimp-dev libopenmesh-dev \
   libgtest-dev googletest libcli11-dev nlohmann-json3-dev libstb-dev libtinygltf-dev \
-  python3-matplotlib \
+  python3-matplotlib libegl-dev libopengl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri nodejs \
   assimp-testmodels
 
 PRESET ?= release
@@ -16,7 +16,7 @@ JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 DEMO_OUT := results/demo
 
-.PHONY: all deps configure build demo test clean help
+.PHONY: all deps deps-npm configure build demo test clean help
 
 all: build
 
@@ -38,7 +38,15 @@ deps:
 	  $(SUDO) env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends $$missing; \
 	fi
 
-configure: deps
+# The Khronos glTF validator (npm) goes into the build tree, for the tests.
+GLTF_VALIDATOR := $(BUILD_DIR)/tools/node_modules/gltf-validator
+GLTF_VALIDATOR_VERSION := 2.0.0-dev.3.10
+
+deps-npm: deps
+	@[ -d $(GLTF_VALIDATOR) ] || npm install --prefix $(BUILD_DIR)/tools --no-save --no-audit --no-fund \
+	  gltf-validator@$(GLTF_VALIDATOR_VERSION)
+
+configure: deps-npm
 	@[ -f $(BUILD_DIR)/CMakeCache.txt ] || cmake --preset $(PRESET)
 
 build: configure
@@ -55,7 +63,8 @@ demo: build
 	$(BUILD_DIR)/bin/scalp_tools inspect $(DEFAULT_HEAD) --json > $(DEMO_OUT)/inspect_synthetic_head.json
 	$(BUILD_DIR)/bin/scalp_tools preprocess --input $(DEFAULT_HEAD) --out $(BUILD_DIR)/demo/package --report
 	cp $(BUILD_DIR)/demo/package/manifest.json $(BUILD_DIR)/demo/package/quality.png $(DEMO_OUT)/
-	@echo "demo: package in $(BUILD_DIR)/demo/package; manifest.json and quality.png in $(DEMO_OUT)/"
+	$(BUILD_DIR)/bin/scalp_tools render $(BUILD_DIR)/demo/package --out $(DEMO_OUT)/render.png --view all --size 640x640
+	@echo "demo: package in $(BUILD_DIR)/demo/package; manifest, quality.png and renders in $(DEMO_OUT)/"
 
 test: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)

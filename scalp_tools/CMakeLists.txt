@@ -20,6 +20,7 @@ add_library(scalp_tools_commands STATIC
   preprocess.cpp
   preprocess_command.cpp
   quality_report.cpp
+  render_command.cpp
   root_uniformity.cpp
   separate_scalp.cpp
   study_roots.cpp
@@ -28,7 +29,7 @@ add_library(scalp_tools_commands STATIC
 )
 target_include_directories(scalp_tools_commands PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(scalp_tools_commands
-  PUBLIC hairlod_core scalp_cgal CLI11::CLI11 nlohmann_json::nlohmann_json
+  PUBLIC hairlod_core hairlod_render scalp_cgal CLI11::CLI11 nlohmann_json::nlohmann_json
   PRIVATE hairlod_warnings)
 target_compile_definitions(scalp_tools_commands PRIVATE HAIRLOD_ASSETS_DEFAULT="${HAIRLOD_ASSETS_DEFAULT}")
 

@@ -5,6 +5,7 @@
 #include "core/version.h"
 #include "scalp_tools/inspect_command.h"
 #include "scalp_tools/preprocess_command.h"
+#include "scalp_tools/render_command.h"
 #include "scalp_tools/study_roots_command.h"
 #include "scalp_tools/synth_head_command.h"
 
@@ -18,6 +19,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   hairlod::add_inspect_command(app);
   hairlod::add_preprocess_command(app);
+  hairlod::add_render_command(app);
   hairlod::add_study_roots_command(app);
   hairlod::add_synth_head_command(app);
   return hairlod::run_cli(app, argc, argv);

@@ -5,6 +5,7 @@
 #include "core/error.h"
 #include "core/sha256.h"
 #include "core/version.h"
+#include "gl/write_gl_raw.h"
 #include "gl/write_glb.h"
 #include "io/atomic_write.h"
 
@@ -22,7 +23,7 @@ GlPrimitive roots_primitive(const RootSet& roots) {
               float(t.y()), float(t.z()), 1.f, float(roots.face[i]), float(w.x()), float(w.y()), float(w.z())});
   }
   GlPrimitive prim = b.finish();
-  prim.colour[0] = 0.9f, prim.colour[1] = 0.2f, prim.colour[2] = 0.1f;
+  prim.colour[0] = 0.30f, prim.colour[1] = 0.15f, prim.colour[2] = 0.06f;  // dark brown, like hair
   return prim;
 }
 
@@ -94,7 +95,8 @@ nlohmann::json manifest_json(const PreprocessRequest& req, const PreprocessResul
   };
 }
 
-void write_package(const std::filesystem::path& dir, const PreprocessResult& r, const nlohmann::json& manifest) {
+void write_package(const std::filesystem::path& dir, const PreprocessResult& r, const nlohmann::json& manifest,
+                   const PackageFormats& formats) {
   namespace fs = std::filesystem;
   std::error_code ec;
   const fs::path target = fs::absolute(dir);
@@ -105,7 +107,9 @@ void write_package(const std::filesystem::path& dir, const PreprocessResult& r, 
     GlPrimitive scalp = triangle_mesh_primitive("scalp", r.remeshed.mesh);
     scalp.colour[0] = 0.35f, scalp.colour[1] = 0.22f, scalp.colour[2] = 0.12f;
     head.colour[0] = 0.85f, head.colour[1] = 0.68f, head.colour[2] = 0.58f;
-    write_glb(staging / "head.glb", {head, scalp, roots_primitive(r.roots)});
+    const std::vector<GlPrimitive> prims = {head, scalp, roots_primitive(r.roots)};
+    if (formats.glb) write_glb(staging / "head.glb", prims);
+    if (formats.gl_raw) write_gl_raw(staging / "head.bin", staging / "head_layout.json", prims);
     write_file_atomically(staging / "manifest.json", manifest.dump(2) + "\n");
   } catch (...) {
     fs::remove_all(staging, ec);

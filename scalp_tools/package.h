@@ -11,8 +11,14 @@ namespace hairlod {
 
 nlohmann::json manifest_json(const PreprocessRequest& request, const PreprocessResult& result);
 
-// Writes DIR/head.glb and DIR/manifest.json; DIR is replaced as a whole, so
+struct PackageFormats {
+  bool glb = true;     // DIR/head.glb
+  bool gl_raw = false; // DIR/head.bin + DIR/head_layout.json (write_gl_raw.h)
+};
+
+// Writes the package and DIR/manifest.json; DIR is replaced as a whole, so
 // a failure leaves the previous package (or none), never a partial one.
-void write_package(const std::filesystem::path& dir, const PreprocessResult& result, const nlohmann::json& manifest);
+void write_package(const std::filesystem::path& dir, const PreprocessResult& result, const nlohmann::json& manifest,
+                   const PackageFormats& formats = {});
 
 }  // namespace hairlod

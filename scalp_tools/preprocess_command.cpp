@@ -32,6 +32,7 @@ struct Options {
   double omit_depth = 0.9;
   std::string mask, group, face_list;
   bool report = false;
+  std::string format = "glb";
 };
 
 // Errors about the built-in head's temporary file name the head instead.
@@ -74,8 +75,7 @@ void print_summary(const nlohmann::json& m, const std::string& out) {
               r["count"].get<int>(), r["scheme"].get<std::string>().c_str(), r["levels"]["min"].get<int>(),
               r["levels"]["max"].get<int>(), r["density_per_cm2"].get<double>(), r["nn_cv"].get<double>(),
               r["clark_evans"].get<double>(), r["min_dist_ratio"].get<double>());
-  std::printf("wrote %s/head.glb and %s/manifest.json in %.2f s\n", out.c_str(), out.c_str(),
-              m["timings_s"]["total"].get<double>());
+  std::printf("wrote the package and manifest.json to %s in %.2f s\n", out.c_str(), m["timings_s"]["total"].get<double>());
 }
 
 }  // namespace
@@ -119,6 +119,9 @@ void add_preprocess_command(CLI::App& app) {
   auto* group = cmd->add_option("--scalp-group", o->group, "Scalp = faces of this group or material name")->excludes(mask);
   cmd->add_option("--scalp-face-list", o->face_list, "Scalp = faces listed in this file (indices as inspect counts)")
       ->excludes(mask)->excludes(group);
+  cmd->add_option("--format", o->format,
+                  "glb (glTF 2.0 binary), gl (head.bin + head_layout.json for glBufferData/glVertexAttribPointer), or both")
+      ->check(CLI::IsMember({"glb", "gl", "both"}))->capture_default_str();
   cmd->add_flag("--report", o->report, "Also write DIR/quality.png: angle histograms, roots seen from the top and back");
   cmd->callback([o] {
     const bool builtin = o->input == "synthetic";
@@ -137,7 +140,7 @@ void add_preprocess_command(CLI::App& app) {
     }
     nlohmann::json manifest = manifest_json(req, result);
     if (builtin) manifest["source"]["path"] = kBuiltinHeadName;
-    write_package(o->out, result, manifest);
+    write_package(o->out, result, manifest, {o->format != "gl", o->format != "glb"});
     for (const auto& w : result.imported.report.warnings) std::cerr << "warning: " << w << "\n";
     print_summary(manifest, o->out);
     if (o->report) {

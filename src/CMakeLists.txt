@@ -5,6 +5,8 @@ add_library(hairlod_core STATIC
   geometry/collapse_short_border_edges.cpp
   geometry/cross_sections.cpp
   gl/gl_buffers.cpp
+  gl/read_glb.cpp
+  gl/write_gl_raw.cpp
   gl/write_glb.cpp
   geometry/cut_level_set.cpp
   geometry/detect_units.cpp
@@ -21,11 +23,14 @@ add_library(hairlod_core STATIC
   io/read_image.cpp
   io/run_plot.cpp
   io/write_obj.cpp
+  io/write_png.cpp
   synth/synthetic_head.cpp
 )
 target_include_directories(hairlod_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hairlod_core
-  PUBLIC Eigen3::Eigen
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE assimp::assimp PkgConfig::STB TinyGLTF::TinyGLTF hairlod_warnings)
 target_compile_definitions(hairlod_core PRIVATE
   HAIRLOD_PLOT_SCRIPT_DEFAULT="${CMAKE_CURRENT_SOURCE_DIR}/plot/plot.py")
+
+add_subdirectory(render)

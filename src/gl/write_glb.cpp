@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "gl/write_gl_raw.h"
 #include "io/atomic_write.h"
 
 namespace hairlod {
@@ -69,12 +70,19 @@ void add_primitive(tinygltf::Model& model, const GlPrimitive& p) {
   if (!p.indices.empty()) {
     tinygltf::BufferView iview;
     iview.buffer = 0;
-    iview.byteOffset = append(buffer, p.indices.data(), p.indices.size() * sizeof(uint32_t));
-    iview.byteLength = p.indices.size() * sizeof(uint32_t);
+    const bool small = use_16_bit_indices(p);
+    if (small) {
+      const std::vector<uint16_t> idx(p.indices.begin(), p.indices.end());
+      iview.byteOffset = append(buffer, idx.data(), idx.size() * 2);
+      iview.byteLength = idx.size() * 2;
+    } else {
+      iview.byteOffset = append(buffer, p.indices.data(), p.indices.size() * sizeof(uint32_t));
+      iview.byteLength = p.indices.size() * sizeof(uint32_t);
+    }
     iview.target = kElementArrayBuffer;
     tinygltf::Accessor acc;
     acc.bufferView = static_cast<int>(model.bufferViews.size());
-    acc.componentType = TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
+    acc.componentType = small ? TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT : TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
     acc.count = p.indices.size();
     acc.type = TINYGLTF_TYPE_SCALAR;
     model.bufferViews.push_back(iview);

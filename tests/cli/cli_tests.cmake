@@ -101,3 +101,38 @@ cli_test(study_roots.small 0 "wrote .*uniformity.png" 120
          ${SCALP} study-roots --out ${PKG}/study --max-level 1 --max-baseline-count 20000 --synthetic-subdivisions 3)
 cli_test(preprocess.report 0 "wrote .*quality.png" 60
          ${SCALP} preprocess --input ${HAIRLOD_SYNTHETIC_HEAD} --roots 2000 --report --out ${PKG}/report)
+
+# glTF: the Khronos validator on every kind of asset we write (head, scalp and
+# roots live in head.glb): 0 errors, 0 warnings.
+set(GLTF_VALIDATOR ${PROJECT_BINARY_DIR}/tools/node_modules/gltf-validator)
+add_test(NAME gltf.validator_installed COMMAND test -f ${GLTF_VALIDATOR}/package.json)
+add_test(NAME gltf.validate_synthetic_package
+         COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/gltf/validate_gltf.js ${GLTF_VALIDATOR} ${PKG}/synthetic/head.glb)
+set_tests_properties(cli.preprocess.synthetic PROPERTIES FIXTURES_SETUP synthetic_package)
+set_tests_properties(gltf.validate_synthetic_package PROPERTIES FIXTURES_REQUIRED synthetic_package
+                     PASS_REGULAR_EXPRESSION "head.glb: 0 errors, 0 warnings")
+
+# Render: four views of a package, and bad input.
+cli_test(render.synthetic_all_views 0 "wrote .*_top.png" 60
+         ${SCALP} render ${PKG}/synthetic --out ${PKG}/renders/synthetic.png --view all --size 256x256)
+set_tests_properties(cli.render.synthetic_all_views PROPERTIES FIXTURES_REQUIRED synthetic_package)
+cli_test(bad_render.truncated_buffer 2 "truncated.glb: not a readable glTF binary" 10
+         sh -c "head -c 4000 ${PKG}/synthetic/head.glb > ${PKG}/truncated.glb && exec ${SCALP} render ${PKG}/truncated.glb --out ${PKG}/renders/t.png")
+set_tests_properties(cli.bad_render.truncated_buffer PROPERTIES FIXTURES_REQUIRED synthetic_package)
+cli_test(bad_render.missing 2 "no_such_package: no such file" 10
+         ${SCALP} render ${PKG}/no_such_package --out ${PKG}/renders/missing.png)
+cli_test(bad_render.corrupt 2 "cube.obj: not a readable glTF binary" 10
+         ${SCALP} render ${BAD}/cube.obj --out ${PKG}/renders/corrupt.png)
+cli_test(bad_render.size_zero 2 "--size 0x0: each side must be" 10
+         ${SCALP} render ${PKG}/synthetic --out ${PKG}/renders/zero.png --size 0x0)
+cli_test(bad_render.size_huge 2 "--size 100000x100000: each side must be" 10
+         ${SCALP} render ${PKG}/synthetic --out ${PKG}/renders/huge.png --size 100000x100000)
+cli_test(bad_render.size_text 2 "expected WIDTHxHEIGHT" 10
+         ${SCALP} render ${PKG}/synthetic --out ${PKG}/renders/text.png --size big)
+set_tests_properties(cli.bad_render.corrupt PROPERTIES FIXTURES_REQUIRED bad_inputs)
+foreach(t size_zero size_huge size_text)
+  set_tests_properties(cli.bad_render.${t} PROPERTIES FIXTURES_REQUIRED synthetic_package)
+endforeach()
+cli_test(render.orbit 0 "wrote .*orbit_002.png" 60
+         ${SCALP} render ${PKG}/synthetic --out ${PKG}/renders/orbit.png --view orbit --frames 3 --size 128x128)
+set_tests_properties(cli.render.orbit PROPERTIES FIXTURES_REQUIRED synthetic_package)

@@ -1,6 +1,10 @@
 // The package: head.glb read back with tinygltf, and manifest.json's keys.
 #include "scalp_tools/package.h"
 
+#include <iterator>
+
+#include "gl/read_glb.h"
+
 #include <gtest/gtest.h>
 #include <tiny_gltf.h>
 
@@ -76,4 +80,41 @@ TEST(Package, RewritingReplacesThePackageWhole) {
   EXPECT_TRUE(std::filesystem::exists(dir / "head.glb"));
   for (const auto& e : std::filesystem::directory_iterator(dir.parent_path()))
     EXPECT_EQ(e.path().filename().string().find(".partial"), std::string::npos) << e.path();
+}
+
+TEST(Package, RawGlExportHoldsTheSameBuffersAsTheGlb) {
+  PreprocessRequest req;
+  req.import.path = test::synthetic_head_obj();
+  req.roots.count = 500;
+  req.remesh_enabled = false;
+  const PreprocessResult r = preprocess(req);
+  const auto dir = test::temp_dir("package_gl") / "pkg";
+  write_package(dir, r, manifest_json(req, r), PackageFormats{true, true});
+  std::ifstream lin(dir / "head_layout.json");
+  const nlohmann::json layout = nlohmann::json::parse(lin);
+  std::ifstream bin_in(dir / "head.bin", std::ios::binary);
+  const std::string bin((std::istreambuf_iterator<char>(bin_in)), std::istreambuf_iterator<char>());
+  ASSERT_EQ(bin.size(), layout["byte_length"].get<size_t>());
+  const std::vector<GlPrimitive> from_glb = read_glb(dir / "head.glb");
+  ASSERT_EQ(layout["primitives"].size(), from_glb.size());
+  for (size_t i = 0; i < from_glb.size(); ++i) {
+    const auto& j = layout["primitives"][i];
+    const GlPrimitive& g = from_glb[i];
+    EXPECT_EQ(j["name"], g.name);
+    EXPECT_EQ(j["mode_enum"], static_cast<int>(g.mode));
+    const auto& v = j["vertices"];
+    ASSERT_EQ(v["count"].get<size_t>(), g.vertex_count());
+    ASSERT_EQ(v["stride"].get<size_t>(), g.stride);
+    // read_glb puts POSITION first and the rest by name, as the writer did for the head and scalp.
+    const float* raw = reinterpret_cast<const float*>(bin.data() + v["offset"].get<size_t>());
+    for (size_t k = 0; k < 3; ++k) EXPECT_EQ(raw[k], g.vertices[k]) << g.name;
+    if (j.contains("indices")) {
+      EXPECT_EQ(j["indices"]["count"].get<size_t>(), g.indices.size());
+      EXPECT_EQ(j["indices"]["type"], g.vertex_count() < 65535 ? "GL_UNSIGNED_SHORT" : "GL_UNSIGNED_INT");
+      const auto* idx16 = reinterpret_cast<const uint16_t*>(bin.data() + j["indices"]["offset"].get<size_t>());
+      if (j["indices"]["type"] == "GL_UNSIGNED_SHORT") {
+        EXPECT_EQ(idx16[5], g.indices[5]);
+      }
+    }
+  }
 }
