@@ -64,6 +64,7 @@ demo: build
 	$(BUILD_DIR)/bin/scalp_tools preprocess --input $(DEFAULT_HEAD) --out $(BUILD_DIR)/demo/package --report
 	cp $(BUILD_DIR)/demo/package/manifest.json $(BUILD_DIR)/demo/package/quality.png $(DEMO_OUT)/
 	$(BUILD_DIR)/bin/scalp_tools render $(BUILD_DIR)/demo/package --out $(DEMO_OUT)/render.png --view all --size 640x640
+	$(BUILD_DIR)/bin/scalp_tools hair-textures --out $(DEMO_OUT)
 	@echo "demo: package in $(BUILD_DIR)/demo/package; manifest, quality.png and renders in $(DEMO_OUT)/"
 
 test: build

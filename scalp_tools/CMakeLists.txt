@@ -12,6 +12,7 @@ target_link_libraries(scalp_cgal PUBLIC hairlod_core PRIVATE CGAL::CGAL Threads:
 add_library(scalp_tools_commands STATIC
   builtin_head.cpp
   frame_options.cpp
+  hair_textures_command.cpp
   inspect_command.cpp
   isolate_head.cpp
   package.cpp

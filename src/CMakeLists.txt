@@ -5,6 +5,7 @@ add_library(hairlod_core STATIC
   geometry/collapse_short_border_edges.cpp
   geometry/cross_sections.cpp
   gl/gl_buffers.cpp
+  gl/hair_textures.cpp
   gl/read_glb.cpp
   gl/write_gl_raw.cpp
   gl/write_glb.cpp

@@ -5,6 +5,7 @@ include(GoogleTest)
 add_executable(hairlod_tests
   src/core/test_sha256.cpp
   src/geometry/test_cut_level_set.cpp
+  src/gl/test_hair_textures.cpp
   src/geometry/test_detect_units.cpp
   src/geometry/test_head_frame.cpp
   src/geometry/test_mesh_cleanup.cpp
@@ -23,7 +24,9 @@ target_link_libraries(hairlod_tests PRIVATE scalp_tools_commands TinyGLTF::TinyG
 target_compile_definitions(hairlod_tests PRIVATE
   HAIRLOD_ASSETS_DEFAULT="${HAIRLOD_ASSETS_DEFAULT}"
   HAIRLOD_ASSIMP_MODELS_DEFAULT="${HAIRLOD_ASSIMP_MODELS}"
-  HAIRLOD_SYNTHETIC_HEAD_OBJ="${HAIRLOD_SYNTHETIC_HEAD}")
+  HAIRLOD_SYNTHETIC_HEAD_OBJ="${HAIRLOD_SYNTHETIC_HEAD}"
+  HAIRLOD_VALIDATE_GLTF_JS="${CMAKE_CURRENT_SOURCE_DIR}/gltf/validate_gltf.js"
+  HAIRLOD_GLTF_VALIDATOR_DIR="${PROJECT_BINARY_DIR}/tools/node_modules/gltf-validator")
 add_dependencies(hairlod_tests synthetic_head)
 gtest_discover_tests(hairlod_tests DISCOVERY_TIMEOUT 60)
 

@@ -5,10 +5,12 @@
 // The glTF writer (write_glb.h) writes exactly this.
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "geometry/tri_mesh.h"
+#include "io/write_png.h"
 
 namespace hairlod {
 
@@ -28,6 +30,9 @@ struct GlPrimitive {
   std::vector<float> vertices;     // vertex_count * stride / 4 floats, interleaved
   std::vector<uint32_t> indices;   // empty: draw vertices in order
   float colour[4] = {0.8f, 0.8f, 0.8f, 1.f};  // base colour for the material
+  // Optional textures (clusters and strips): base colour with alpha, and a
+  // tangent-space normal map for bump mapping; need TEXCOORD_0 (and TANGENT).
+  std::optional<RgbaImage> base_colour_texture, normal_texture;
   size_t vertex_count() const { return stride ? vertices.size() * sizeof(float) / stride : 0; }
 };
 

@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "gl/write_gl_raw.h"
 #include "io/atomic_write.h"
+#include "io/write_png.h"
 
 namespace hairlod {
 namespace {
@@ -91,6 +92,40 @@ void add_primitive(tinygltf::Model& model, const GlPrimitive& p) {
   }
   tinygltf::Material mat;
   mat.name = p.name;
+  auto add_texture = [&](const RgbaImage& img) {
+    const std::string png = png_bytes(img);
+    tinygltf::BufferView view;
+    view.buffer = 0;
+    view.byteOffset = append(buffer, png.data(), png.size());
+    view.byteLength = png.size();
+    tinygltf::Image image;
+    image.name = p.name;
+    image.mimeType = "image/png";
+    image.bufferView = static_cast<int>(model.bufferViews.size());
+    model.bufferViews.push_back(view);
+    tinygltf::Texture texture;
+    texture.source = static_cast<int>(model.images.size());
+    texture.sampler = 0;
+    model.images.push_back(image);
+    model.textures.push_back(texture);
+    return static_cast<int>(model.textures.size()) - 1;
+  };
+  if (p.base_colour_texture || p.normal_texture) {
+    if (model.samplers.empty()) {
+      tinygltf::Sampler sampler;
+      sampler.magFilter = TINYGLTF_TEXTURE_FILTER_LINEAR;
+      sampler.minFilter = TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_LINEAR;
+      sampler.wrapS = sampler.wrapT = TINYGLTF_TEXTURE_WRAP_REPEAT;
+      model.samplers.push_back(sampler);
+    }
+    if (p.base_colour_texture) {
+      mat.pbrMetallicRoughness.baseColorTexture.index = add_texture(*p.base_colour_texture);
+      mat.alphaMode = "MASK";
+      mat.alphaCutoff = 0.5;
+      mat.doubleSided = true;
+    }
+    if (p.normal_texture) mat.normalTexture.index = add_texture(*p.normal_texture);
+  }
   mat.pbrMetallicRoughness.baseColorFactor = {p.colour[0], p.colour[1], p.colour[2], p.colour[3]};
   mat.pbrMetallicRoughness.metallicFactor = 0.0;
   mat.pbrMetallicRoughness.roughnessFactor = 0.8;

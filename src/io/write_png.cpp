@@ -14,11 +14,15 @@ void append(void* context, void* data, int size) {
 }
 }  // namespace
 
-void write_png(const std::filesystem::path& path, const RgbaImage& image) {
+std::string png_bytes(const RgbaImage& image) {
   std::string bytes;
   if (!stbi_write_png_to_func(append, &bytes, image.width, image.height, 4, image.pixels.data(), image.width * 4))
-    fail(path, "cannot encode PNG");
-  write_file_atomically(path, bytes);
+    throw Error("cannot encode a " + std::to_string(image.width) + "x" + std::to_string(image.height) + " PNG");
+  return bytes;
+}
+
+void write_png(const std::filesystem::path& path, const RgbaImage& image) {
+  write_file_atomically(path, png_bytes(image));
 }
 
 }  // namespace hairlod

@@ -2,6 +2,7 @@
 // PNG output (stb_image_write), written atomically.
 #include <cstdint>
 #include <filesystem>
+#include <string>
 #include <vector>
 
 namespace hairlod {
@@ -12,5 +13,6 @@ struct RgbaImage {
 };
 
 void write_png(const std::filesystem::path& path, const RgbaImage& image);
+std::string png_bytes(const RgbaImage& image);
 
 }  // namespace hairlod

@@ -136,3 +136,9 @@ endforeach()
 cli_test(render.orbit 0 "wrote .*orbit_002.png" 60
          ${SCALP} render ${PKG}/synthetic --out ${PKG}/renders/orbit.png --view orbit --frames 3 --size 128x128)
 set_tests_properties(cli.render.orbit PROPERTIES FIXTURES_REQUIRED synthetic_package)
+# EGL that cannot start (no vendor library): one line naming the packages to install.
+cli_test(bad_render.no_egl 2 "offscreen OpenGL: .*libegl-mesa0 libgl1-mesa-dri" 10
+         ${SCALP} render ${PKG}/synthetic --out ${PKG}/renders/no_egl.png)
+set_tests_properties(cli.bad_render.no_egl PROPERTIES FIXTURES_REQUIRED synthetic_package
+                     ENVIRONMENT "__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent/egl_vendor.json;EXPECT_ABSENT=${PKG}/renders/no_egl.png")
+cli_test(hair_textures 0 "wrote .*hair_normal_map.png" 20 ${SCALP} hair-textures --out ${PKG}/textures)
