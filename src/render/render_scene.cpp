@@ -93,6 +93,121 @@ void framing(const std::vector<GlPrimitive>& prims, Eigen::Vector3f& centre, flo
   radius = 0.6f * box.diagonal().norm();
 }
 
+// A 4x multisampled framebuffer and a plain one it resolves into for reading.
+class Framebuffer {
+ public:
+  Framebuffer(int width, int height) : width_(width), height_(height) {
+    glGenFramebuffers(2, fbo_);
+    glGenRenderbuffers(2, colour_);
+    glGenRenderbuffers(1, &depth_);
+    glBindRenderbuffer(GL_RENDERBUFFER, colour_[0]);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, 4, GL_RGBA8, width, height);
+    glBindRenderbuffer(GL_RENDERBUFFER, depth_);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, 4, GL_DEPTH_COMPONENT24, width, height);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo_[0]);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour_[0]);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) throw Error("render: framebuffer incomplete");
+    glBindRenderbuffer(GL_RENDERBUFFER, colour_[1]);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo_[1]);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour_[1]);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo_[0]);
+  }
+  ~Framebuffer() {
+    glDeleteFramebuffers(2, fbo_);
+    glDeleteRenderbuffers(2, colour_);
+    glDeleteRenderbuffers(1, &depth_);
+  }
+  Framebuffer(const Framebuffer&) = delete;
+  Framebuffer& operator=(const Framebuffer&) = delete;
+
+  // Resolves the samples and reads the image, top row first.
+  RgbaImage read() const {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_[0]);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo_[1]);
+    glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_[1]);
+    std::vector<uint8_t> raw(static_cast<size_t>(width_) * height_ * 4);
+    glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, raw.data());
+    RgbaImage img;
+    img.width = width_, img.height = height_;
+    img.pixels.resize(raw.size());
+    const size_t row = static_cast<size_t>(width_) * 4;
+    for (int y = 0; y < height_; ++y)  // GL's first row is the bottom one
+      std::copy(raw.begin() + y * row, raw.begin() + (y + 1) * row, img.pixels.begin() + (height_ - 1 - y) * row);
+    return img;
+  }
+
+ private:
+  int width_, height_;
+  GLuint fbo_[2], colour_[2], depth_;
+};
+
+GLuint link_program() {
+  const GLuint program = glCreateProgram();
+  const GLuint vs = compile(GL_VERTEX_SHADER, kVertexShader), fs = compile(GL_FRAGMENT_SHADER, kFragmentShader);
+  glAttachShader(program, vs);
+  glAttachShader(program, fs);
+  glLinkProgram(program);
+  glDeleteShader(vs);
+  glDeleteShader(fs);
+  return program;
+}
+
+// view_from_world and clip_from_view for the request, framing `prims`.
+void camera(const std::vector<GlPrimitive>& prims, const RenderRequest& req, Eigen::Matrix4f& view,
+            Eigen::Matrix4f& proj) {
+  Eigen::Vector3f centre;
+  float radius = 1;
+  framing(prims, centre, radius);
+  Eigen::Vector3f dir(0, 0, 1), up(0, 1, 0);
+  switch (req.view) {
+    case View::front: break;
+    case View::back: dir = {0, 0, -1}; break;
+    case View::side: dir = {1, 0, 0}; break;
+    case View::top: dir = {0, 1, 0}, up = {0, 0, -1}; break;
+  }
+  const float a = static_cast<float>(req.azimuth_deg * std::numbers::pi / 180);
+  const Eigen::Matrix3f turn = Eigen::AngleAxisf(a, Eigen::Vector3f::UnitY()).toRotationMatrix();
+  const float fov = 30.f * static_cast<float>(std::numbers::pi) / 180.f;
+  const float distance = radius / std::sin(fov / 2);
+  view = look_at(centre + turn * dir * distance, centre, turn * up);
+  proj = perspective(fov, float(req.width) / req.height, distance - 2 * radius, distance + 3 * radius);
+}
+
+void draw(const GlPrimitive& p, GLuint program, float point_size) {
+  GLuint buffers[2];
+  glGenBuffers(2, buffers);
+  glBindBuffer(GL_ARRAY_BUFFER, buffers[0]);
+  glBufferData(GL_ARRAY_BUFFER, p.vertices.size() * sizeof(float), p.vertices.data(), GL_STATIC_DRAW);
+  glDisableVertexAttribArray(1);
+  glVertexAttrib3f(1, 0, 0, 1);  // a primitive without normals faces the camera
+  for (const GlAttribute& att : p.attributes) {
+    const int location = att.name == "POSITION" ? 0 : att.name == "NORMAL" ? 1 : -1;
+    if (location < 0) continue;
+    glEnableVertexAttribArray(location);
+    glVertexAttribPointer(location, att.components, GL_FLOAT, GL_FALSE, static_cast<GLsizei>(p.stride),
+                          reinterpret_cast<const void*>(att.offset));
+  }
+  glUniform4fv(glGetUniformLocation(program, "colour"), 1, p.colour);
+  glUniform1f(glGetUniformLocation(program, "lift"), p.mode == GlMode::points ? 0.0005f : 0.f);
+  glUniform1f(glGetUniformLocation(program, "point_size"), point_size);
+  if (p.name == "scalp") {  // coincident with the head: drawn in front of it
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(-1.f, -4.f);
+  }
+  if (!p.indices.empty()) {
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, buffers[1]);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, p.indices.size() * sizeof(uint32_t), p.indices.data(), GL_STATIC_DRAW);
+    glDrawElements(static_cast<GLenum>(p.mode), static_cast<GLsizei>(p.indices.size()), GL_UNSIGNED_INT, nullptr);
+  } else {
+    glDrawArrays(static_cast<GLenum>(p.mode), 0, static_cast<GLsizei>(p.vertex_count()));
+  }
+  glDisable(GL_POLYGON_OFFSET_FILL);
+  glDeleteBuffers(2, buffers);
+}
+
 }  // namespace
 
 bool parse_view(const std::string& name, View& view) {
@@ -110,51 +225,13 @@ RgbaImage render_scene(const std::vector<GlPrimitive>& prims, const RenderReques
   if (req.width < 16 || req.height < 16 || req.width > max_size || req.height > max_size)
     throw Error("--size " + std::to_string(req.width) + "x" + std::to_string(req.height) + ": each side must be 16 to " +
                 std::to_string(max_size) + " pixels");
-  // Framebuffer with 4x multisampling, resolved into a plain one for reading.
-  GLuint fbo[2], colour[2], depth;
-  glGenFramebuffers(2, fbo);
-  glGenRenderbuffers(2, colour);
-  glGenRenderbuffers(1, &depth);
-  glBindRenderbuffer(GL_RENDERBUFFER, colour[0]);
-  glRenderbufferStorageMultisample(GL_RENDERBUFFER, 4, GL_RGBA8, req.width, req.height);
-  glBindRenderbuffer(GL_RENDERBUFFER, depth);
-  glRenderbufferStorageMultisample(GL_RENDERBUFFER, 4, GL_DEPTH_COMPONENT24, req.width, req.height);
-  glBindFramebuffer(GL_FRAMEBUFFER, fbo[0]);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour[0]);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth);
-  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) throw Error("render: framebuffer incomplete");
-  glBindRenderbuffer(GL_RENDERBUFFER, colour[1]);
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, req.width, req.height);
-  glBindFramebuffer(GL_FRAMEBUFFER, fbo[1]);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour[1]);
-
-  const GLuint program = glCreateProgram();
-  const GLuint vs = compile(GL_VERTEX_SHADER, kVertexShader), fs = compile(GL_FRAGMENT_SHADER, kFragmentShader);
-  glAttachShader(program, vs);
-  glAttachShader(program, fs);
-  glLinkProgram(program);
+  const Framebuffer fb(req.width, req.height);
+  const GLuint program = link_program();
   glUseProgram(program);
-
-  Eigen::Vector3f centre;
-  float radius = 1;
-  framing(prims, centre, radius);
-  Eigen::Vector3f dir, up(0, 1, 0);
-  switch (req.view) {
-    case View::front: dir = {0, 0, 1}; break;
-    case View::back: dir = {0, 0, -1}; break;
-    case View::side: dir = {1, 0, 0}; break;
-    case View::top: dir = {0, 1, 0}, up = {0, 0, -1}; break;
-  }
-  const float a = static_cast<float>(req.azimuth_deg * std::numbers::pi / 180);
-  const Eigen::Matrix3f turn = Eigen::AngleAxisf(a, Eigen::Vector3f::UnitY()).toRotationMatrix();
-  const float fov = 30.f * static_cast<float>(std::numbers::pi) / 180.f;
-  const float distance = radius / std::sin(fov / 2);
-  const Eigen::Matrix4f view = look_at(centre + turn * dir * distance, centre, turn * up);
-  const Eigen::Matrix4f proj = perspective(fov, float(req.width) / req.height, distance - 2 * radius, distance + 3 * radius);
+  Eigen::Matrix4f view, proj;
+  camera(prims, req, view, proj);
   glUniformMatrix4fv(glGetUniformLocation(program, "view_from_world"), 1, GL_FALSE, view.data());
   glUniformMatrix4fv(glGetUniformLocation(program, "clip_from_view"), 1, GL_FALSE, proj.data());
-
-  glBindFramebuffer(GL_FRAMEBUFFER, fbo[0]);
   glViewport(0, 0, req.width, req.height);
   glClearColor(1, 1, 1, 1);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -163,56 +240,10 @@ RgbaImage render_scene(const std::vector<GlPrimitive>& prims, const RenderReques
   GLuint vao;
   glGenVertexArrays(1, &vao);
   glBindVertexArray(vao);
-  for (const GlPrimitive& p : prims) {
-    GLuint buffers[2];
-    glGenBuffers(2, buffers);
-    glBindBuffer(GL_ARRAY_BUFFER, buffers[0]);
-    glBufferData(GL_ARRAY_BUFFER, p.vertices.size() * sizeof(float), p.vertices.data(), GL_STATIC_DRAW);
-    glDisableVertexAttribArray(1);
-    glVertexAttrib3f(1, 0, 0, 1);
-    for (const GlAttribute& att : p.attributes) {
-      const int location = att.name == "POSITION" ? 0 : att.name == "NORMAL" ? 1 : -1;
-      if (location < 0) continue;
-      glEnableVertexAttribArray(location);
-      glVertexAttribPointer(location, att.components, GL_FLOAT, GL_FALSE, static_cast<GLsizei>(p.stride),
-                            reinterpret_cast<const void*>(att.offset));
-    }
-    glUniform4fv(glGetUniformLocation(program, "colour"), 1, p.colour);
-    glUniform1f(glGetUniformLocation(program, "lift"), p.mode == GlMode::points ? 0.0005f : 0.f);
-    glUniform1f(glGetUniformLocation(program, "point_size"), req.point_size);
-    if (p.name == "scalp") {
-      glEnable(GL_POLYGON_OFFSET_FILL);
-      glPolygonOffset(-1.f, -4.f);
-    }
-    if (!p.indices.empty()) {
-      glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, buffers[1]);
-      glBufferData(GL_ELEMENT_ARRAY_BUFFER, p.indices.size() * sizeof(uint32_t), p.indices.data(), GL_STATIC_DRAW);
-      glDrawElements(static_cast<GLenum>(p.mode), static_cast<GLsizei>(p.indices.size()), GL_UNSIGNED_INT, nullptr);
-    } else {
-      glDrawArrays(static_cast<GLenum>(p.mode), 0, static_cast<GLsizei>(p.vertex_count()));
-    }
-    glDisable(GL_POLYGON_OFFSET_FILL);
-    glDeleteBuffers(2, buffers);
-  }
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo[0]);
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo[1]);
-  glBlitFramebuffer(0, 0, req.width, req.height, 0, 0, req.width, req.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo[1]);
-  RgbaImage img;
-  img.width = req.width, img.height = req.height;
-  std::vector<uint8_t> raw(static_cast<size_t>(req.width) * req.height * 4);
-  glReadPixels(0, 0, req.width, req.height, GL_RGBA, GL_UNSIGNED_BYTE, raw.data());
-  img.pixels.resize(raw.size());
-  const size_t row = static_cast<size_t>(req.width) * 4;
-  for (int y = 0; y < req.height; ++y)  // GL's first row is the bottom one
-    std::copy(raw.begin() + y * row, raw.begin() + (y + 1) * row, img.pixels.begin() + (req.height - 1 - y) * row);
+  for (const GlPrimitive& p : prims) draw(p, program, req.point_size);
+  RgbaImage img = fb.read();
   glDeleteVertexArrays(1, &vao);
   glDeleteProgram(program);
-  glDeleteShader(vs);
-  glDeleteShader(fs);
-  glDeleteFramebuffers(2, fbo);
-  glDeleteRenderbuffers(2, colour);
-  glDeleteRenderbuffers(1, &depth);
   if (glGetError() != GL_NO_ERROR) throw Error("render: OpenGL reported an error");
   return img;
 }
