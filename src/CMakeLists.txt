@@ -1,6 +1,7 @@
 # hairlod_core: geometry types, import, I/O. No CGAL here (it lives in
 # scalp_tools/ and the exact referee); the simulator links only this.
 add_library(hairlod_core STATIC
+  collision/point_scalp.cpp
   core/sha256.cpp
   geometry/collapse_short_border_edges.cpp
   geometry/cross_sections.cpp

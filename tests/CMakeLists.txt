@@ -3,6 +3,7 @@
 include(GoogleTest)
 
 add_executable(hairlod_tests
+  src/collision/test_point_scalp.cpp
   src/core/test_sha256.cpp
   src/geometry/test_cut_level_set.cpp
   src/gl/test_hair_textures.cpp
