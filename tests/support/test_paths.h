@@ -32,8 +32,11 @@ inline ::testing::AssertionResult have(const std::filesystem::path& path) {
             "Debian models from package assimp-testmodels, override with HAIRLOD_ASSIMP_MODELS)";
 }
 
+// A fresh folder for this test alone (ctest runs tests in parallel processes).
 inline std::filesystem::path temp_dir(const std::string& name) {
-  auto dir = std::filesystem::temp_directory_path() / ("hairlod_test_" + name);
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const std::string test = info ? std::string(info->test_suite_name()) + "." + info->name() : "no_test";
+  auto dir = std::filesystem::temp_directory_path() / ("hairlod_test_" + test + "_" + name);
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
