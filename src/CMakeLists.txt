@@ -1,7 +1,9 @@
-# hairlod_core: geometry types, import, I/O. No CGAL here (it lives in
-# scalp_tools/ and the exact referee); the simulator links only this.
+# hairlod_core: geometry types, import, I/O, our own collision methods. No
+# CGAL here (it lives in scalp_tools/ and reference/); the simulator links
+# only this.
 add_library(hairlod_core STATIC
   collision/point_scalp.cpp
+  collision/segment_box.cpp
   core/sha256.cpp
   geometry/collapse_short_border_edges.cpp
   geometry/cross_sections.cpp
@@ -35,4 +37,5 @@ target_link_libraries(hairlod_core
 target_compile_definitions(hairlod_core PRIVATE
   HAIRLOD_PLOT_SCRIPT_DEFAULT="${CMAKE_CURRENT_SOURCE_DIR}/plot/plot.py")
 
+add_subdirectory(reference)
 add_subdirectory(render)

@@ -3,6 +3,7 @@
 include(GoogleTest)
 
 add_executable(hairlod_tests
+  src/collision/test_exact_agreement.cpp
   src/collision/test_point_scalp.cpp
   src/core/test_sha256.cpp
   src/geometry/test_cut_level_set.cpp
@@ -21,7 +22,7 @@ add_executable(hairlod_tests
   scalp_tools/test_root_uniformity.cpp
 )
 target_include_directories(hairlod_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hairlod_tests PRIVATE scalp_tools_commands TinyGLTF::TinyGLTF GTest::gtest_main hairlod_warnings)
+target_link_libraries(hairlod_tests PRIVATE scalp_tools_commands hairlod_reference TinyGLTF::TinyGLTF GTest::gtest_main hairlod_warnings)
 target_compile_definitions(hairlod_tests PRIVATE
   HAIRLOD_ASSETS_DEFAULT="${HAIRLOD_ASSETS_DEFAULT}"
   HAIRLOD_ASSIMP_MODELS_DEFAULT="${HAIRLOD_ASSIMP_MODELS}"
