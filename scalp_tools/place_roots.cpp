@@ -6,6 +6,7 @@
 
 #include "core/error.h"
 #include "geometry/triangle_quality.h"
+#include "geometry/vertex_normals.h"
 
 namespace hairlod {
 namespace {
@@ -32,16 +33,6 @@ void leaves(Subdivision scheme, const Bary& a, const Bary& b, const Bary& c, int
   }
 }
 
-std::vector<Eigen::Vector3d> vertex_normals(const TriMesh& m) {
-  std::vector<Eigen::Vector3d> n(m.vertices.size(), Eigen::Vector3d::Zero());
-  for (const auto& f : m.faces) {
-    const Eigen::Vector3d fn = (m.vertices[f[1]] - m.vertices[f[0]]).cross(m.vertices[f[2]] - m.vertices[f[0]]);
-    for (int k = 0; k < 3; ++k) n[f[k]] += fn;  // area-weighted
-  }
-  for (auto& v : n) v.normalize();
-  return n;
-}
-
 // Level of each face (-1: no root) for the request.
 std::vector<int> choose_levels(const TriMesh& scalp, const std::vector<char>& eligible, const RootParams& p) {
   const int k = p.scheme == Subdivision::centroid ? 3 : 4;
@@ -50,8 +41,7 @@ std::vector<int> choose_levels(const TriMesh& scalp, const std::vector<char>& el
   double total_area = 0;
   for (int f = 0; f < nf; ++f) {
     if (!eligible[f]) continue;
-    const auto& t = scalp.faces[f];
-    area[f] = 0.5 * (scalp.vertices[t[1]] - scalp.vertices[t[0]]).cross(scalp.vertices[t[2]] - scalp.vertices[t[0]]).norm();
+    area[f] = face_area(scalp, f);
     total_area += area[f];
   }
   std::vector<int> level(nf, -1);
@@ -124,9 +114,9 @@ RootSet place_roots(const TriMesh& scalp, const RootParams& p) {
     bary.clear();
     leaves(p.scheme, Bary::UnitX(), Bary::UnitY(), Bary::UnitZ(), level[f], bary);
     const auto& t = scalp.faces[f];
-    const Eigen::Vector3d cross = (scalp.vertices[t[1]] - scalp.vertices[t[0]]).cross(scalp.vertices[t[2]] - scalp.vertices[t[0]]);
-    r.area_m2 += 0.5 * cross.norm();
-    const Eigen::Vector3d face_n = cross.normalized();
+    r.area_m2 += face_area(scalp, f);
+    const Eigen::Vector3d face_n =
+        (scalp.vertices[t[1]] - scalp.vertices[t[0]]).cross(scalp.vertices[t[2]] - scalp.vertices[t[0]]).normalized();
     for (const Bary& b : bary) {
       Eigen::Vector3d n = b[0] * vn[t[0]] + b[1] * vn[t[1]] + b[2] * vn[t[2]];
       n = n.norm() > 1e-12 ? n.normalized() : face_n;
@@ -136,7 +126,6 @@ RootSet place_roots(const TriMesh& scalp, const RootParams& p) {
       r.position.push_back(b[0] * scalp.vertices[t[0]] + b[1] * scalp.vertices[t[1]] + b[2] * scalp.vertices[t[2]]);
       r.normal.push_back(n);
       r.tangent.push_back(tan);
-      r.bitangent.push_back(n.cross(tan));
       r.face.push_back(f);
       r.barycentric.push_back(b);
       r.level.push_back(level[f]);

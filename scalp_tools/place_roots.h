@@ -33,7 +33,7 @@ struct RootSet {
   std::vector<Eigen::Vector3d> position;     // on the scalp
   std::vector<Eigen::Vector3d> normal;       // unit, interpolated vertex normals
   std::vector<Eigen::Vector3d> tangent;      // unit, in the tangent plane, down and back the head
-  std::vector<Eigen::Vector3d> bitangent;    // normal x tangent
+                                             // (the frame's third axis is normal x tangent)
   std::vector<int> face;                     // scalp face
   std::vector<Eigen::Vector3d> barycentric;  // in that face
   std::vector<int> level;                    // subdivision depth

@@ -15,8 +15,7 @@ void parse_size(const std::string& text, int& w, int& h) {
   const auto x = text.find('x');
   try {
     if (x == std::string::npos) throw 0;
-    size_t used = 0;
-    w = std::stoi(text.substr(0, x), &used);
+    w = std::stoi(text.substr(0, x));
     h = std::stoi(text.substr(x + 1));
   } catch (...) {
     throw Error("--size '" + text + "': expected WIDTHxHEIGHT, e.g. 800x800");

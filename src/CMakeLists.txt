@@ -20,6 +20,7 @@ add_library(hairlod_core STATIC
   geometry/head_frame.cpp
   geometry/mesh_topology.cpp
   geometry/triangle_quality.cpp
+  geometry/vertex_normals.cpp
   geometry/weld_vertices.cpp
   io/atomic_write.cpp
   io/import_mesh.cpp

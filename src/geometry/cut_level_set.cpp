@@ -1,11 +1,14 @@
 #include "geometry/cut_level_set.h"
 
 #include <algorithm>
+#include <numeric>
 #include <unordered_map>
+
+#include "geometry/mesh_topology.h"
 
 namespace hairlod {
 
-TriMesh cut_level_set(const TriMesh& mesh, std::vector<double> value, double snap_fraction, std::vector<int>* source_face) {
+TriMesh cut_level_set(const TriMesh& mesh, std::vector<double> value, double snap_fraction) {
   // Snap: a crossing at parameter t < snap_fraction from vertex a moves onto a.
   std::vector<char> snap(value.size(), 0);
   for (const auto& f : mesh.faces)
@@ -27,15 +30,13 @@ TriMesh cut_level_set(const TriMesh& mesh, std::vector<double> value, double sna
   auto crosses = [&](int a, int b) { return (value[a] > 0 && value[b] < 0) || (value[a] < 0 && value[b] > 0); };
   std::unordered_map<unsigned long long, int> crossing;
   auto cross = [&](int a, int b) {
-    const auto key = (static_cast<unsigned long long>(std::min(a, b)) << 32) | static_cast<unsigned>(std::max(a, b));
-    auto [it, inserted] = crossing.try_emplace(key, static_cast<int>(out.vertices.size()));
+    auto [it, inserted] = crossing.try_emplace(undirected_edge_key(a, b), static_cast<int>(out.vertices.size()));
     if (inserted) {
       const double t = value[a] / (value[a] - value[b]);
       out.vertices.push_back(mesh.vertices[a] + t * (mesh.vertices[b] - mesh.vertices[a]));
     }
     return it->second;
   };
-  std::vector<int> kept_from;
   for (int f = 0; f < static_cast<int>(mesh.faces.size()); ++f) {
     // Walk the triangle's edges in order; the positive part is a polygon of
     // the positive corners and the crossings, in the same cyclic order.
@@ -47,25 +48,13 @@ TriMesh cut_level_set(const TriMesh& mesh, std::vector<double> value, double sna
     }
     for (int i = 1; i + 1 < n; ++i) {
       out.faces.emplace_back(poly[0], poly[i], poly[i + 1]);
-      kept_from.push_back(f);
       if (!mesh.face_part.empty()) out.face_part.push_back(mesh.face_part[f]);
     }
   }
-  // Compact: keep only referenced vertices.
-  std::vector<int> index(out.vertices.size(), -1);
-  std::vector<Eigen::Vector3d> used;
-  for (auto& t : out.faces)
-    for (int k = 0; k < 3; ++k) {
-      int& i = index[t[k]];
-      if (i < 0) {
-        i = static_cast<int>(used.size());
-        used.push_back(out.vertices[t[k]]);
-      }
-      t[k] = i;
-    }
-  out.vertices.swap(used);
-  if (source_face) *source_face = std::move(kept_from);
-  return out;
+  // Keep only the vertices the kept faces use.
+  std::vector<int> all(out.faces.size());
+  std::iota(all.begin(), all.end(), 0);
+  return submesh(out, all);
 }
 
 }  // namespace hairlod

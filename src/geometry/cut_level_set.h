@@ -14,8 +14,6 @@ namespace hairlod {
 // snap_fraction of an incident edge's length from it is put on the level set
 // itself (its value taken as 0, its position kept), so the cut makes no
 // slivers thinner than that fraction of an edge.
-// source_face (optional out): for each output face, the input face it came from.
-TriMesh cut_level_set(const TriMesh& mesh, std::vector<double> value, double snap_fraction = 0.2,
-                      std::vector<int>* source_face = nullptr);
+TriMesh cut_level_set(const TriMesh& mesh, std::vector<double> value, double snap_fraction = 0.2);
 
 }  // namespace hairlod

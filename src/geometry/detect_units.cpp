@@ -7,8 +7,6 @@
 
 namespace hairlod {
 
-double cross_section_width(const TriMesh& mesh, double depth) { return section_at(mesh, depth).width(); }
-
 // The skull cap's fixed point d* (head_landmarks.h) comes a little early on
 // a skull taller than broad, so the breadth is the widest section between
 // the top and 2 d*: that reaches ear level on a head and stays above the

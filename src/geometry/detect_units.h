@@ -19,10 +19,6 @@ struct UnitGuess {
   double misfit = 0;             // |log(head_breadth_m / adult breadth)|; > log 1.6 is doubtful
 };
 
-// Left-right width (X) of the horizontal cross-section `depth` below the
-// mesh's top (max Y); 0 where the plane cuts nothing. Mesh in head axes.
-double cross_section_width(const TriMesh& mesh, double depth);
-
 // Head breadth in file units: the widest cross-section within the skull cap,
 // found from the top down. Mesh in head axes (+Y up, X left-right), any scale.
 double estimate_head_breadth(const TriMesh& mesh, const UnitDetectParams& params = {});

@@ -6,22 +6,11 @@
 #include <numbers>
 #include <unordered_map>
 
+#include "geometry/mesh_topology.h"
+#include "geometry/triangle_quality.h"
+
 namespace hairlod {
 namespace {
-
-unsigned long long key(int a, int b) {
-  return (static_cast<unsigned long long>(std::min(a, b)) << 32) | static_cast<unsigned>(std::max(a, b));
-}
-
-double min_angle(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
-  const Eigen::Vector3d* p[3] = {&a, &b, &c};
-  double m = 180;
-  for (int k = 0; k < 3; ++k) {
-    const Eigen::Vector3d u = *p[(k + 1) % 3] - *p[k], v = *p[(k + 2) % 3] - *p[k];
-    m = std::min(m, std::atan2(u.cross(v).norm(), u.dot(v)) * 180 / std::numbers::pi);
-  }
-  return m;
-}
 
 Eigen::Vector3d normal(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
   return (b - a).cross(c - a).normalized();
@@ -38,23 +27,23 @@ long long flip_to_improve_angles(TriMesh& mesh, const FlipParams& params) {
     // Undirected edge -> the faces on it.
     std::unordered_map<unsigned long long, std::vector<int>> faces_of;
     for (int f = 0; f < static_cast<int>(F.size()); ++f)
-      for (int k = 0; k < 3; ++k) faces_of[key(F[f][k], F[f][(k + 1) % 3])].push_back(f);
+      for (int k = 0; k < 3; ++k) faces_of[undirected_edge_key(F[f][k], F[f][(k + 1) % 3])].push_back(f);
     long long before = flips;
     std::vector<char> touched(F.size(), 0);
     for (int f = 0; f < static_cast<int>(F.size()); ++f) {
-      if (touched[f] || min_angle(V[F[f][0]], V[F[f][1]], V[F[f][2]]) >= params.only_below_deg) continue;
+      if (touched[f] || min_angle_deg(V[F[f][0]], V[F[f][1]], V[F[f][2]]) >= params.only_below_deg) continue;
       for (int k = 0; k < 3 && !touched[f]; ++k) {
         const int a = F[f][k], b = F[f][(k + 1) % 3], c = F[f][(k + 2) % 3];
-        const auto& on_edge = faces_of[key(a, b)];
+        const auto& on_edge = faces_of[undirected_edge_key(a, b)];
         if (on_edge.size() != 2) continue;  // border or non-manifold
         const int g = on_edge[0] == f ? on_edge[1] : on_edge[0];
         if (touched[g]) continue;
         int d = -1;
         for (int j = 0; j < 3; ++j)
           if (F[g][j] != a && F[g][j] != b) d = F[g][j];
-        if (d < 0 || faces_of.count(key(c, d))) continue;
-        const double old_min = std::min(min_angle(V[a], V[b], V[c]), min_angle(V[b], V[a], V[d]));
-        const double new_min = std::min(min_angle(V[c], V[a], V[d]), min_angle(V[d], V[b], V[c]));
+        if (d < 0 || faces_of.count(undirected_edge_key(c, d))) continue;
+        const double old_min = std::min(min_angle_deg(V[a], V[b], V[c]), min_angle_deg(V[b], V[a], V[d]));
+        const double new_min = std::min(min_angle_deg(V[c], V[a], V[d]), min_angle_deg(V[d], V[b], V[c]));
         if (new_min <= old_min + 1e-9) continue;
         // Same side up as before, and no flip across a crease.
         const Eigen::Vector3d n_old = normal(V[a], V[b], V[c]) + normal(V[b], V[a], V[d]);

@@ -20,7 +20,6 @@ std::optional<CapSection> cap_section(const TriMesh& mesh, int slices) {
   CapSection cap;
   cap.depth = hi;
   const Section s = section_at(mesh, hi);
-  cap.width = s.width();
   cap.centre = Eigen::Vector3d(0.5 * (s.xmin + s.xmax), prof.top - hi, 0.5 * (s.zmin + s.zmax));
   cap.top_width_ratio = section_at(mesh, 0.1 * hi).width() / (2 * hi);
   return cap;

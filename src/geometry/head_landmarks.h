@@ -1,6 +1,6 @@
 #pragma once
 // Landmarks of a head mesh in the head frame, measured from horizontal
-// cross-sections taken from the top down (see detect_units.h): the crown and
+// cross-sections taken from the top down (cross_sections.h): the crown and
 // the skull cap's breadth S. A sphere's section at depth d is 2 sqrt(d (D-d)),
 // wider than 2d above its equator and narrower below; the first depth d*
 // where the section is no wider than 2d is found on a head of any scale,
@@ -16,7 +16,6 @@ namespace hairlod {
 
 struct CapSection {
   double depth = 0;          // d*, below the mesh's top
-  double width = 0;          // X extent of the section there (~2 d*)
   Eigen::Vector3d centre;    // centre of the section's X and Z extents, at its height
   double top_width_ratio = 0;  // section width at 0.1 d* over 2 d*: 0.44 for a sphere, 1 for a box
 };

@@ -19,17 +19,13 @@ struct DisjointSets {
   void join(int a, int b) { parent[find(a)] = find(b); }
 };
 
-unsigned long long edge_key(int a, int b) {
-  return (static_cast<unsigned long long>(std::min(a, b)) << 32) | static_cast<unsigned>(std::max(a, b));
-}
-
 DisjointSets join_faces_by_edges(const TriMesh& mesh) {
   DisjointSets sets(mesh.faces.size());
   std::unordered_map<unsigned long long, int> first_face;
   first_face.reserve(mesh.faces.size() * 2);
   for (int f = 0; f < static_cast<int>(mesh.faces.size()); ++f)
     for (int k = 0; k < 3; ++k) {
-      auto [it, inserted] = first_face.try_emplace(edge_key(mesh.faces[f][k], mesh.faces[f][(k + 1) % 3]), f);
+      auto [it, inserted] = first_face.try_emplace(undirected_edge_key(mesh.faces[f][k], mesh.faces[f][(k + 1) % 3]), f);
       if (!inserted) sets.join(f, it->second);
     }
   return sets;
@@ -70,12 +66,12 @@ std::vector<std::vector<int>> boundary_loops(const TriMesh& mesh) {
   // A border edge is a directed half-edge whose twin is missing.
   std::unordered_map<unsigned long long, int> count;
   for (const auto& f : mesh.faces)
-    for (int k = 0; k < 3; ++k) ++count[edge_key(f[k], f[(k + 1) % 3])];
+    for (int k = 0; k < 3; ++k) ++count[undirected_edge_key(f[k], f[(k + 1) % 3])];
   std::unordered_map<int, int> next;  // border half-edge a -> b, keyed by a
   for (const auto& f : mesh.faces)
     for (int k = 0; k < 3; ++k) {
       const int a = f[k], b = f[(k + 1) % 3];
-      if (count[edge_key(a, b)] != 1) continue;
+      if (count[undirected_edge_key(a, b)] != 1) continue;
       if (!next.emplace(a, b).second) throw Error("boundary passes twice through vertex " + std::to_string(a));
     }
   std::vector<std::vector<int>> loops;
@@ -129,9 +125,7 @@ MeshTopology mesh_topology(const TriMesh& mesh) {
     for (int k = 0; k < 3; ++k) {
       const int a = mesh.faces[f][k], b = mesh.faces[f][(k + 1) % 3];
       used[a] = 1;
-      const auto key = (static_cast<unsigned long long>(std::min(a, b)) << 32) |
-                       static_cast<unsigned>(std::max(a, b));
-      auto [it, inserted] = edges.try_emplace(key, 0, f);
+      auto [it, inserted] = edges.try_emplace(undirected_edge_key(a, b), 0, f);
       ++it->second.first;
       if (!inserted) sets.join(f, it->second.second);
     }

@@ -2,6 +2,8 @@
 // Counts that tell whether a mesh is one closed surface: components, border
 // and non-manifold edges, Euler characteristic V - E + F (2 for a closed
 // genus-0 surface).
+#include <algorithm>
+
 #include "geometry/tri_mesh.h"
 
 namespace hairlod {
@@ -17,6 +19,11 @@ struct MeshTopology {
 };
 
 MeshTopology mesh_topology(const TriMesh& mesh);
+
+// Key of the undirected edge {a, b}: the same for (a, b) and (b, a).
+inline unsigned long long undirected_edge_key(int a, int b) {
+  return (static_cast<unsigned long long>(std::min(a, b)) << 32) | static_cast<unsigned>(std::max(a, b));
+}
 
 // Component id (0..n-1) of each face, faces joined through shared edges.
 std::vector<int> face_components(const TriMesh& mesh);

@@ -7,18 +7,25 @@
 
 namespace hairlod {
 
+double min_angle_deg(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
+  const Eigen::Vector3d* p[3] = {&a, &b, &c};
+  double smallest = 180;
+  for (int k = 0; k < 3; ++k) {
+    const Eigen::Vector3d u = *p[(k + 1) % 3] - *p[k], v = *p[(k + 2) % 3] - *p[k];
+    smallest = std::min(smallest, std::atan2(u.cross(v).norm(), u.dot(v)) * 180 / std::numbers::pi);
+  }
+  return smallest;
+}
+
+double face_area(const TriMesh& mesh, int face) {
+  const auto& f = mesh.faces[face];
+  return 0.5 * (mesh.vertices[f[1]] - mesh.vertices[f[0]]).cross(mesh.vertices[f[2]] - mesh.vertices[f[0]]).norm();
+}
+
 std::vector<double> min_angles_deg(const TriMesh& mesh) {
   std::vector<double> out;
   out.reserve(mesh.faces.size());
-  for (const auto& f : mesh.faces) {
-    double smallest = 180;
-    for (int k = 0; k < 3; ++k) {
-      const Eigen::Vector3d& p = mesh.vertices[f[k]];
-      const Eigen::Vector3d u = mesh.vertices[f[(k + 1) % 3]] - p, v = mesh.vertices[f[(k + 2) % 3]] - p;
-      smallest = std::min(smallest, std::atan2(u.cross(v).norm(), u.dot(v)) * 180 / std::numbers::pi);
-    }
-    out.push_back(smallest);
-  }
+  for (const auto& f : mesh.faces) out.push_back(min_angle_deg(mesh.vertices[f[0]], mesh.vertices[f[1]], mesh.vertices[f[2]]));
   return out;
 }
 
@@ -38,8 +45,7 @@ std::vector<double> radius_ratios(const TriMesh& mesh) {
 
 double surface_area(const TriMesh& mesh) {
   double a = 0;
-  for (const auto& f : mesh.faces)
-    a += 0.5 * (mesh.vertices[f[1]] - mesh.vertices[f[0]]).cross(mesh.vertices[f[2]] - mesh.vertices[f[0]]).norm();
+  for (int f = 0; f < static_cast<int>(mesh.faces.size()); ++f) a += face_area(mesh, f);
   return a;
 }
 

@@ -8,6 +8,9 @@
 
 namespace hairlod {
 
+double min_angle_deg(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c);
+double face_area(const TriMesh& mesh, int face);
+
 std::vector<double> min_angles_deg(const TriMesh& mesh);
 std::vector<double> radius_ratios(const TriMesh& mesh);
 double surface_area(const TriMesh& mesh);

@@ -1,5 +1,7 @@
 #include "gl/gl_buffers.h"
 
+#include "geometry/vertex_normals.h"
+
 #include <Eigen/Geometry>
 #include <cassert>
 #include <stdexcept>
@@ -29,16 +31,12 @@ GlPrimitive PrimitiveBuilder::finish(std::vector<uint32_t> indices) {
 }
 
 GlPrimitive triangle_mesh_primitive(const std::string& name, const TriMesh& mesh) {
-  std::vector<Eigen::Vector3d> n(mesh.vertices.size(), Eigen::Vector3d::Zero());
-  for (const auto& f : mesh.faces) {
-    const Eigen::Vector3d fn = (mesh.vertices[f[1]] - mesh.vertices[f[0]]).cross(mesh.vertices[f[2]] - mesh.vertices[f[0]]);
-    for (int k = 0; k < 3; ++k) n[f[k]] += fn;
-  }
+  const std::vector<Eigen::Vector3d> n = vertex_normals(mesh);
   PrimitiveBuilder b(name, GlMode::triangles);
   b.attribute("POSITION", 3).attribute("NORMAL", 3);
   for (size_t v = 0; v < mesh.vertices.size(); ++v) {
     const Eigen::Vector3d& p = mesh.vertices[v];
-    const Eigen::Vector3d u = n[v].norm() > 0 ? n[v].normalized() : Eigen::Vector3d::UnitY();
+    const Eigen::Vector3d u = n[v].norm() > 0 ? n[v] : Eigen::Vector3d::UnitY();
     b.vertex({float(p.x()), float(p.y()), float(p.z()), float(u.x()), float(u.y()), float(u.z())});
   }
   std::vector<uint32_t> idx;

@@ -80,7 +80,10 @@ TEST(ExactAgreement, SegmentBoxSlabMethodAgreesWithCgalOutsideTheBand) {
       std::printf("segment-box %-15s offset %-6g: %d queries, %d exact hits, %d disagreements (%d in band)\n",
                   kind.c_str(), offset.x(), c.queries, c.hits, c.disagreements, c.in_band);
       EXPECT_GT(c.hits, 0);
-      EXPECT_LT(c.hits, c.queries + (kind == "grazing" || kind == "on_edges" ? 1 : 0));
+      // Segments ending on the box's edges always touch it; every other set must also miss.
+      if (kind != "on_edges") {
+        EXPECT_LT(c.hits, c.queries) << kind;
+      }
     }
 }
 

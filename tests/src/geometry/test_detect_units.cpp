@@ -1,5 +1,7 @@
 #include "geometry/detect_units.h"
 
+#include "geometry/cross_sections.h"
+
 #include <gtest/gtest.h>
 
 #include "synth/synthetic_head.h"
@@ -23,7 +25,7 @@ TEST(DetectUnits, CrossSectionOfASphereIsItsChord) {
   const TriMesh sphere = make_synthetic_head(p);
   for (double d : {0.01, 0.05, 0.1, 0.15}) {
     const double chord = 2 * std::sqrt(d * (0.2 - d));
-    EXPECT_NEAR(cross_section_width(sphere, d), chord, 0.01 * chord) << "depth " << d;
+    EXPECT_NEAR(section_at(sphere, d).width(), chord, 0.01 * chord) << "depth " << d;
   }
   EXPECT_NEAR(estimate_head_breadth(sphere), 0.2, 0.002);
 }
