@@ -17,6 +17,7 @@ add_executable(hairlod_tests
   src/render/test_render_scene.cpp
   src/synth/test_synthetic_head.cpp
   scalp_tools/test_inspect_json.cpp
+  scalp_tools/test_hausdorff.cpp
   scalp_tools/test_package.cpp
   scalp_tools/test_preprocess_heads.cpp
   scalp_tools/test_root_uniformity.cpp

@@ -5,22 +5,112 @@
 #include <CGAL/Polygon_mesh_processing/remesh.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
-#include <future>
+#include <thread>
 
 #include "core/error.h"
 #include "geometry/collapse_short_border_edges.h"
 #include "geometry/flip_to_improve_angles.h"
+#include "geometry/mesh_topology.h"
 #include "geometry/triangle_quality.h"
 #include "scalp_tools/cgal/surface_mesh.h"
 
 namespace hairlod {
 namespace PMP = CGAL::Polygon_mesh_processing;
-// CGAL's bounded-error Hausdorff returns the distance within
-// kHausdorffErrorBound_m. It is the costliest step of the preprocess (scan:
-// 0.3 s remeshed -> input, 1.6 s input -> remeshed; remeshing itself 0.7 s);
-// a bound of 1e-4 m saved only 25% (measured), so the bound stays tight.
 using cgal::SurfaceMesh;
+
+namespace {
+
+// The input's faces in `parts` spatially coherent groups: sorted by centroid
+// along the axis of largest extent and cut into equal runs.
+std::vector<TriMesh> spatial_parts(const TriMesh& mesh, int parts) {
+  const int axis = [&] { Eigen::Vector3d e = bounds(mesh.vertices).extent(); int a; e.maxCoeff(&a); return a; }();
+  std::vector<std::pair<double, int>> order;
+  for (int f = 0; f < int(mesh.faces.size()); ++f) {
+    const Eigen::Vector3i& t = mesh.faces[f];
+    order.push_back({mesh.vertices[t[0]][axis] + mesh.vertices[t[1]][axis] + mesh.vertices[t[2]][axis], f});
+  }
+  std::sort(order.begin(), order.end());
+  std::vector<TriMesh> out;
+  for (int k = 0; k < parts; ++k) {
+    std::vector<int> faces;
+    for (size_t i = order.size() * k / parts; i < order.size() * (k + 1) / parts; ++i) faces.push_back(order[i].second);
+    if (!faces.empty()) out.push_back(submesh(mesh, faces));
+  }
+  return out;
+}
+
+using VertexPointMap = decltype(get(CGAL::vertex_point, std::declval<const SurfaceMesh&>()));
+using FaceTree = CGAL::AABB_tree<
+    CGAL::AABB_traits<cgal::Kernel, CGAL::AABB_face_graph_triangle_primitive<SurfaceMesh, VertexPointMap>>>;
+
+// CGAL's bounded-error one-sided Hausdorff distance from `from` to the mesh
+// `to` (its tree built by the caller and shared between threads), with the
+// culling seeded by `lower_m`, a distance known not to exceed the final
+// symmetric answer: pieces of `from` whose upper bound is below it are
+// dropped at once. CGAL's public call always starts from zero; seeding needs
+// its internal function (present in 5.3-5.6); other versions fall back to
+// the public call, which is slower but gives the same distance.
+double one_sided_hausdorff(const SurfaceMesh& from, const SurfaceMesh& to, const FaceTree& to_tree, double lower_m) {
+#if CGAL_VERSION_NR >= 1050301000 && CGAL_VERSION_NR < 1060001000
+  FaceTree from_tree(faces(from).begin(), faces(from).end(), from, get(CGAL::vertex_point, from));
+  from_tree.build();
+  from_tree.do_not_accelerate_distance_queries();
+  const CGAL::Bbox_3 bb = PMP::bbox(from) + PMP::bbox(to);
+  const double infinity =  // CGAL's own choice: twice the diagonal, squared
+      4 * (CGAL::square(bb.xmax() - bb.xmin()) + CGAL::square(bb.ymax() - bb.ymin()) + CGAL::square(bb.zmax() - bb.zmin()));
+  const double sq_lower = std::max(lower_m * lower_m, kHausdorffErrorBound_m * kHausdorffErrorBound_m);
+  auto no_output = CGAL::Emptyset_iterator();
+  return std::sqrt(PMP::internal::bounded_error_squared_Hausdorff_distance_impl<cgal::Kernel>(
+      from, to, get(CGAL::vertex_point, from), get(CGAL::vertex_point, to), from_tree, to_tree,
+      kHausdorffErrorBound_m, sq_lower, /*no early stop*/ -1.0, infinity, no_output));
+#else
+  (void)to_tree;
+  return std::max(lower_m, PMP::bounded_error_Hausdorff_distance<CGAL::Sequential_tag>(from, to, kHausdorffErrorBound_m));
+#endif
+}
+
+// Maximum over `parts` of their one-sided distance to `to`, the parts taken
+// from a queue by one thread per core.
+double one_sided_hausdorff_parallel(const std::vector<TriMesh>& parts, const TriMesh& to, double lower_m) {
+  const SurfaceMesh to_sm = cgal::to_surface_mesh(to);
+  FaceTree to_tree(faces(to_sm).begin(), faces(to_sm).end(), to_sm, get(CGAL::vertex_point, to_sm));
+  to_tree.build();
+  to_tree.accelerate_distance_queries();  // built here, read-only in the threads
+  std::vector<double> result(parts.size(), 0.0);
+  std::atomic<size_t> next{0};
+  std::vector<std::thread> pool;
+  for (unsigned t = 0; t < std::max(1u, std::thread::hardware_concurrency()); ++t)
+    pool.emplace_back([&] {
+      for (size_t k; (k = next++) < parts.size();)
+        result[k] = one_sided_hausdorff(cgal::to_surface_mesh(parts[k]), to_sm, to_tree, lower_m);
+    });
+  for (auto& t : pool) t.join();
+  double h = lower_m;
+  for (double r : result) h = std::max(h, r);
+  return h;
+}
+
+}  // namespace
+
+// A one-sided distance is a maximum over its source surface, so each
+// direction is split into spatial parts computed concurrently; the maximum
+// over the parts is the same distance within the same bound. The cheap
+// direction (remeshed -> input: few, small input triangles to search) runs
+// first and seeds the culling of the costly one. Scan, 120k-root preprocess,
+// measured in one session: CGAL's two one-sided calls on two threads 1.7 s
+// wall; four unseeded parts 1.3 s; this 1.0 s. Same distance to 1e-9 m.
+double symmetric_hausdorff(const TriMesh& a, const TriMesh& b) {
+  const int threads = std::max(1, int(std::thread::hardware_concurrency()));
+  const double ab = one_sided_hausdorff_parallel(spatial_parts(a, threads), b, 0.0);
+  return one_sided_hausdorff_parallel(spatial_parts(b, 4 * threads), a, ab);
+}
+
+double symmetric_hausdorff_cgal(const TriMesh& a, const TriMesh& b) {
+  return PMP::bounded_error_symmetric_Hausdorff_distance<CGAL::Sequential_tag>(
+      cgal::to_surface_mesh(a), cgal::to_surface_mesh(b), kHausdorffErrorBound_m);
+}
 
 RemeshResult remesh_scalp(const TriMesh& scalp, const RemeshParams& params) {
   RemeshResult out;
@@ -50,14 +140,7 @@ RemeshResult remesh_scalp(const TriMesh& scalp, const RemeshParams& params) {
   out.mesh = cgal::to_tri_mesh(sm);
   out.border_collapses = collapse_short_border_edges(out.mesh, 0.5 * out.target_edge_m);
   out.flips = flip_to_improve_angles(out.mesh);
-  // The two one-sided distances on two threads (this machine has two cores).
-  const SurfaceMesh result = cgal::to_surface_mesh(out.mesh);
-  auto to_input = std::async(std::launch::async, [&] {
-    return PMP::bounded_error_Hausdorff_distance<CGAL::Sequential_tag>(result, input, kHausdorffErrorBound_m);
-  });
-  const double from_input =
-      PMP::bounded_error_Hausdorff_distance<CGAL::Sequential_tag>(input, result, kHausdorffErrorBound_m);
-  out.hausdorff_m = std::max(to_input.get(), from_input);
+  out.hausdorff_m = symmetric_hausdorff(out.mesh, scalp);
   return out;
 }
 

@@ -31,4 +31,11 @@ struct RemeshResult {
 
 RemeshResult remesh_scalp(const TriMesh& scalp, const RemeshParams& params = {});
 
+// Symmetric Hausdorff distance between two triangle meshes within
+// kHausdorffErrorBound_m: CGAL's bounded-error algorithm, split into spatial
+// parts on all cores (what remesh_scalp reports) ...
+double symmetric_hausdorff(const TriMesh& a, const TriMesh& b);
+// ... and CGAL's public sequential call, the baseline it is checked against.
+double symmetric_hausdorff_cgal(const TriMesh& a, const TriMesh& b);
+
 }  // namespace hairlod
