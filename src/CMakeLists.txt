@@ -2,8 +2,13 @@
 # CGAL here (it lives in scalp_tools/ and reference/); the simulator links
 # only this.
 add_library(hairlod_core STATIC
+  collision/hair_broad_phase.cpp
   collision/point_scalp.cpp
+  collision/rough_rectangles.cpp
+  collision/sdf_grid.cpp
   collision/segment_box.cpp
+  collision/segment_segment.cpp
+  collision/swept_point_scalp.cpp
   core/sha256.cpp
   geometry/collapse_short_border_edges.cpp
   geometry/cross_sections.cpp

@@ -3,8 +3,13 @@
 include(GoogleTest)
 
 add_executable(hairlod_tests
+  src/collision/test_approximate_point_scalp.cpp
   src/collision/test_exact_agreement.cpp
+  src/collision/test_hair_broad_phase.cpp
   src/collision/test_point_scalp.cpp
+  src/collision/test_segment_segment.cpp
+  src/collision/test_swept_point_scalp.cpp
+  src/reference/test_fcl_ccd_referees.cpp
   src/core/test_sha256.cpp
   src/geometry/test_cut_level_set.cpp
   src/gl/test_hair_textures.cpp

@@ -1,31 +1,12 @@
 #include "collision/point_scalp.h"
 
+#include "collision/triangle_planes.h"
+
 #include <algorithm>
 #include <numeric>
 
 namespace hairlod {
 namespace {
-
-// The planes of one triangle (the paper's two steps).
-struct TrianglePlanes {
-  Eigen::Vector3d n;       // outward unit normal
-  double c = 0;            // n . a
-  Eigen::Vector3d m[3];    // inward edge-plane normals
-  double mc[3] = {0, 0, 0};
-};
-
-TrianglePlanes planes_of(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
-  TrianglePlanes t;
-  t.n = (b - a).cross(c - a).normalized();
-  t.c = t.n.dot(a);
-  const Eigen::Vector3d v[3] = {a, b, c};
-  for (int k = 0; k < 3; ++k) {
-    const Eigen::Vector3d e = v[(k + 1) % 3] - v[k];
-    t.m[k] = t.n.cross(e);  // points into the triangle for a counter-clockwise face
-    t.mc[k] = t.m[k].dot(v[k]);
-  }
-  return t;
-}
 
 struct Node {
   Eigen::AlignedBox3d box;  // of the triangles' shells
@@ -57,15 +38,12 @@ struct PointScalpCollider::Impl {
 
   // Step (1) and (2) on face f; updates the best hit (nearest plane).
   void test(int f, const Eigen::Vector3d& p, PointHit& best) const {
-    const TrianglePlanes& t = tri[f];
-    const double s = t.n.dot(p) - t.c;
-    if (s < -shell.thickness_m || s > shell.tolerance_m) return;
-    for (int k = 0; k < 3; ++k)
-      if (t.m[k].dot(p) - t.mc[k] < 0) return;
+    double s = 0;
+    if (!in_triangle_shell(tri[f], p, shell, s)) return;
     // Nearest plane wins; ties go to the lower face index, so every search order agrees.
     if (best.hit && (std::abs(s) > std::abs(best.depth) || (std::abs(s) == std::abs(best.depth) && f > best.face)))
       return;
-    best = {true, f, p - s * t.n, t.n, -s};
+    best = {true, f, p - s * tri[f].n, tri[f].n, -s};
   }
 
   int build(int first, int count, const TriMesh& m) {
@@ -79,6 +57,11 @@ struct PointScalpCollider::Impl {
         node.box.extend(v + shell.tolerance_m * tri[order[i]].n);
       }
     }
+    // Grown by far more than the edge-plane slack (triangle_planes.h), so
+    // the BVH never culls a point the exhaustive test would accept.
+    const double grow = 1e-12 * std::max({1.0, node.box.min().cwiseAbs().maxCoeff(), node.box.max().cwiseAbs().maxCoeff()});
+    node.box.min().array() -= grow;
+    node.box.max().array() += grow;
     const int index = static_cast<int>(nodes.size());
     nodes.push_back(node);
     if (count <= leaf_size) {
@@ -128,7 +111,7 @@ PointScalpCollider::PointScalpCollider(const TriMesh& scalp, const ShellParams& 
   im.method = method;
   im.leaf_size = std::max(1, leaf_size);
   for (const auto& f : scalp.faces) {
-    im.tri.push_back(planes_of(scalp.vertices[f[0]], scalp.vertices[f[1]], scalp.vertices[f[2]]));
+    im.tri.push_back(triangle_planes(scalp.vertices[f[0]], scalp.vertices[f[1]], scalp.vertices[f[2]]));
     im.centroid.push_back((scalp.vertices[f[0]] + scalp.vertices[f[1]] + scalp.vertices[f[2]]) / 3.0);
   }
   im.order.resize(scalp.faces.size());

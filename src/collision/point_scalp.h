@@ -5,8 +5,9 @@
 // surface up to `tolerance` in front of it, and (2) it is inside the three
 // planes through the triangle's edges with normals pointing in.
 //   signed distance  s = n . p - c          (n unit outward normal)
-//   hit  <=>  -thickness <= s <= tolerance  and  m_i . p - c_i >= 0, i = 0..2
-// Touching counts as a hit. Three ways to find the triangle, same answer
+//   hit  <=>  -thickness <= s <= tolerance  and  m_i . (p - v_i) >= 0, i = 0..2
+// Touching counts as a hit; the edge test allows a few ulps of slack so
+// shared edges leave no crack (triangle_planes.h). Three ways to find the triangle, same answer
 // contract (the paper's binary search may miss; that is its measured error):
 //   exhaustive     every triangle (the paper's baseline)
 //   binary_search  the paper: regions split at their centre of gravity,

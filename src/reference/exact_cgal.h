@@ -17,4 +17,13 @@ bool segment_intersects_box(const Segment3& s, const Box3& box);
 bool point_in_triangle_shell(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                              const Eigen::Vector3d& c, const ShellParams& shell);
 
+// CGAL::do_intersect(Segment_3, Triangle_3) (touching counts); a zero-length
+// segment is a point. The referee of the continuous (swept) scalp test.
+bool segment_intersects_triangle(const Segment3& s, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                 const Eigen::Vector3d& c);
+
+// CGAL::squared_distance(Segment_3, Segment_3) in exact arithmetic, rounded
+// to double at the end (zero-length segments are points).
+double segment_squared_distance(const Segment3& s, const Segment3& t);
+
 }  // namespace hairlod::exact

@@ -4,9 +4,11 @@
 
 #include <random>
 
+#include "support/scalps.h"
 #include "synth/synthetic_head.h"
 
 using namespace hairlod;
+using test::near_scalp;
 
 namespace {
 
@@ -17,23 +19,6 @@ TriMesh synthetic_scalp() {
   for (size_t f = 0; f < head.faces.size(); ++f)
     if (head.face_part[f] == 1) scalp.faces.push_back(head.faces[f]);
   return scalp;
-}
-
-// Seeded points within 4 mm of the scalp, along the face normals.
-std::vector<Eigen::Vector3d> near_scalp(const TriMesh& scalp, int n, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_int_distribution<int> face(0, static_cast<int>(scalp.faces.size()) - 1);
-  std::uniform_real_distribution<double> u(0, 1), offset(-0.004, 0.004);
-  std::vector<Eigen::Vector3d> out;
-  for (int i = 0; i < n; ++i) {
-    const auto& t = scalp.faces[face(rng)];
-    double a = u(rng), b = u(rng);
-    if (a + b > 1) a = 1 - a, b = 1 - b;
-    const Eigen::Vector3d &p0 = scalp.vertices[t[0]], &p1 = scalp.vertices[t[1]], &p2 = scalp.vertices[t[2]];
-    const Eigen::Vector3d normal = (p1 - p0).cross(p2 - p0).normalized();
-    out.push_back(p0 + a * (p1 - p0) + b * (p2 - p0) + offset(rng) * normal);
-  }
-  return out;
 }
 
 }  // namespace
@@ -87,4 +72,34 @@ TEST(PointScalp, PaperBinarySearchNeverInventsAHitAndItsMissesAreMeasured) {
   std::printf("paper binary search: missed %d of %d hits (%.1f%%)\n", missed, hits, 100.0 * missed / hits);
   EXPECT_GT(missed, 0);  // one branch per level: masses near a split plane fall on the wrong side
   EXPECT_LT(missed, hits);
+}
+
+TEST(PointScalp, PointsOnSharedEdgesAndVerticesAlwaysHit) {
+  // In exact arithmetic a point on an edge or a vertex the scalp shares
+  // between faces is in their shells (s = 0, on the edge planes). Rounding
+  // must not open a crack there: every such point hits, with 0 in front, at
+  // the origin and 10 km away.
+  for (double offset : {0.0, 1e4}) {
+    TriMesh scalp = synthetic_scalp();
+    for (auto& v : scalp.vertices) v.array() += offset;
+    std::vector<int> faces_at(scalp.vertices.size(), 0);
+    for (const auto& f : scalp.faces)
+      for (int k = 0; k < 3; ++k) ++faces_at[f[k]];
+    const PointScalpCollider collider(scalp, {0.002, 0.0}, PointScalpMethod::exhaustive);
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> u(0, 1);
+    int tested = 0, missed = 0;
+    for (const auto& f : scalp.faces)
+      for (int k = 0; k < 3; ++k) {
+        const Eigen::Vector3d &a = scalp.vertices[f[k]], &b = scalp.vertices[f[(k + 1) % 3]];
+        if (faces_at[f[k]] < 5 || faces_at[f[(k + 1) % 3]] < 5) continue;  // away from the scalp's border
+        for (const Eigen::Vector3d& p : {a, Eigen::Vector3d(a + u(rng) * (b - a))}) {
+          ++tested;
+          if (!collider.query(p).hit) ++missed;
+        }
+      }
+    std::printf("offset %g m: %d points on interior edges and vertices, %d missed\n", offset, tested, missed);
+    EXPECT_GT(tested, 1000);
+    EXPECT_EQ(missed, 0);
+  }
 }
