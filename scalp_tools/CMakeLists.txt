@@ -11,6 +11,9 @@ target_link_libraries(scalp_cgal PUBLIC hairlod_core PRIVATE CGAL::CGAL Threads:
 
 add_library(scalp_tools_commands STATIC
   builtin_head.cpp
+  collision_queries.cpp
+  collision_study.cpp
+  compare_collision_command.cpp
   frame_options.cpp
   hair_textures_command.cpp
   inspect_command.cpp
@@ -30,7 +33,7 @@ add_library(scalp_tools_commands STATIC
 )
 target_include_directories(scalp_tools_commands PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(scalp_tools_commands
-  PUBLIC hairlod_core hairlod_render scalp_cgal CLI11::CLI11 nlohmann_json::nlohmann_json
+  PUBLIC hairlod_core hairlod_reference hairlod_render scalp_cgal CLI11::CLI11 nlohmann_json::nlohmann_json
   PRIVATE hairlod_warnings)
 target_compile_definitions(scalp_tools_commands PRIVATE HAIRLOD_ASSETS_DEFAULT="${HAIRLOD_ASSETS_DEFAULT}")
 

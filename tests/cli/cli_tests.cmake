@@ -142,3 +142,17 @@ cli_test(bad_render.no_egl 2 "offscreen OpenGL: .*libegl-mesa0 libgl1-mesa-dri" 
 set_tests_properties(cli.bad_render.no_egl PROPERTIES FIXTURES_REQUIRED synthetic_package
                      ENVIRONMENT "__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent/egl_vendor.json;EXPECT_ABSENT=${PKG}/renders/no_egl.png")
 cli_test(hair_textures 0 "wrote .*hair_normal_map.png" 20 ${SCALP} hair-textures --out ${PKG}/textures)
+
+# compare-collision: a small run on the synthetic package (every file written,
+# the summary's required keys checked by a script), and bad input.
+cli_test(compare_collision.synthetic 0 "wrote .*charts" 300
+         ${SCALP} compare-collision --package ${PKG}/synthetic --out ${PKG}/collision
+         --points 500 --segments 500 --masses 200 --min-timing-s 0.01)
+set_tests_properties(cli.compare_collision.synthetic PROPERTIES FIXTURES_REQUIRED synthetic_package
+                     FIXTURES_SETUP collision_study)
+add_test(NAME compare_collision.summary_keys
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_collision_summary.py ${PKG}/collision)
+set_tests_properties(compare_collision.summary_keys PROPERTIES FIXTURES_REQUIRED collision_study)
+cli_test(bad_compare_collision.missing 2 "no_such_package.*no head.glb" 10
+         ${SCALP} compare-collision --package ${PKG}/no_such_package --out ${PKG}/collision_missing)
+set_tests_properties(cli.bad_compare_collision.missing PROPERTIES ENVIRONMENT "EXPECT_ABSENT=${PKG}/collision_missing")
