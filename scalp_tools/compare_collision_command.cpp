@@ -7,36 +7,13 @@
 #include <sstream>
 
 #include "core/error.h"
-#include "gl/read_glb.h"
+#include "gl/read_package.h"
 #include "io/atomic_write.h"
 #include "io/run_plot.h"
 #include "scalp_tools/collision_study.h"
 
 namespace hairlod {
 namespace {
-
-// The package's scalp (head.glb, primitive "scalp") as a triangle mesh.
-TriMesh scalp_from_package(const std::filesystem::path& dir) {
-  const std::filesystem::path glb = dir / "head.glb";
-  if (!std::filesystem::exists(glb)) fail(dir, "not a package: no head.glb (make one with scalp_tools preprocess)");
-  for (const GlPrimitive& p : read_glb(glb)) {
-    if (p.name != "scalp") continue;
-    const auto pos = std::find_if(p.attributes.begin(), p.attributes.end(), [](const GlAttribute& a) { return a.name == "POSITION"; });
-    if (pos == p.attributes.end() || p.mode != GlMode::triangles || p.indices.size() % 3)
-      fail(glb, "the scalp primitive has no POSITION triangles");
-    TriMesh m;
-    const size_t floats = p.stride / sizeof(float), first = pos->offset / sizeof(float);
-    for (size_t v = 0; v < p.vertex_count(); ++v) {
-      const float* x = &p.vertices[v * floats + first];
-      m.vertices.emplace_back(x[0], x[1], x[2]);
-    }
-    for (size_t i = 0; i < p.indices.size(); i += 3)
-      m.faces.emplace_back(int(p.indices[i]), int(p.indices[i + 1]), int(p.indices[i + 2]));
-    if (m.faces.empty()) fail(glb, "the scalp has no triangles");
-    return m;
-  }
-  fail(glb, "no scalp primitive");
-}
 
 nlohmann::json row_json(const StudyRow& r) {
   return {{"family", r.family}, {"name", r.name}, {"query_set", r.query_set}, {"exact", r.exact}, {"paper", r.paper},
@@ -87,7 +64,7 @@ void add_compare_collision_command(CLI::App& app) {
   cmd->add_option("--seed", o->params.seed, "Seed of every query set")->capture_default_str();
   cmd->callback([o] {
     const std::filesystem::path dir(o->out);
-    const TriMesh scalp = scalp_from_package(o->package);
+    const TriMesh scalp = read_package(o->package).scalp;
     std::fprintf(stderr, "compare-collision: scalp of %zu triangles from %s\n", scalp.faces.size(), o->package.c_str());
     const auto start = std::chrono::steady_clock::now();
     const CollisionStudy s = run_collision_study(scalp, o->params, [&](const std::string& what) {

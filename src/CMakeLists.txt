@@ -15,6 +15,7 @@ add_library(hairlod_core STATIC
   gl/gl_buffers.cpp
   gl/hair_textures.cpp
   gl/read_glb.cpp
+  gl/read_package.cpp
   gl/write_gl_raw.cpp
   gl/write_glb.cpp
   geometry/cut_level_set.cpp

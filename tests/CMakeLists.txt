@@ -26,9 +26,10 @@ add_executable(hairlod_tests
   scalp_tools/test_package.cpp
   scalp_tools/test_preprocess_heads.cpp
   scalp_tools/test_root_uniformity.cpp
+  sim/test_integrators.cpp
 )
 target_include_directories(hairlod_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hairlod_tests PRIVATE scalp_tools_commands hairlod_reference TinyGLTF::TinyGLTF GTest::gtest_main hairlod_warnings)
+target_link_libraries(hairlod_tests PRIVATE scalp_tools_commands hairlod_reference hairlod_sim TinyGLTF::TinyGLTF GTest::gtest_main hairlod_warnings)
 target_compile_definitions(hairlod_tests PRIVATE
   HAIRLOD_ASSETS_DEFAULT="${HAIRLOD_ASSETS_DEFAULT}"
   HAIRLOD_ASSIMP_MODELS_DEFAULT="${HAIRLOD_ASSIMP_MODELS}"

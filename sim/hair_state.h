@@ -1,0 +1,37 @@
+#pragma once
+// Base skeletons (the paper, section 2.2): every strand is a chain of point
+// masses joined by springs, mass 0 the root, pinned to the scalp. State as
+// struct-of-arrays: mass m of strand s is element s * masses_per_strand + m
+// of every array. World frame = the head frame moved by the head's pose.
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <vector>
+
+namespace hairlod {
+
+struct HairState {
+  int masses_per_strand = 0;
+  double rest_length_m = 0;  // between consecutive masses
+  double mass_kg = 0;        // of each mass
+  std::vector<Eigen::Vector3d> x, v;  // world positions (m) and velocities (m/s)
+  std::vector<Eigen::Vector3d> root_head, normal_head;  // per strand: root and scalp normal in the head frame
+  int strands() const { return masses_per_strand ? int(x.size()) / masses_per_strand : 0; }
+  bool is_root(size_t i) const { return i % size_t(masses_per_strand) == 0; }
+};
+
+// Everything the forces and contact responses read, SI units.
+struct HairPhysics {
+  double gravity_mps2 = 9.81;                 // along -Y
+  double stiffness_n_per_m = 500;             // Hooke spring between consecutive masses
+  double spring_damping_n_s_per_m = 0;        // along each spring, on the relative velocity
+  double bending_n_per_m = 0;                 // spring between masses i and i + 2 (0: the paper, none)
+  double air_friction_n_s_per_m = 1e-5;       // F = -c (v - wind)
+  Eigen::Vector3d wind_mps = Eigen::Vector3d::Zero();
+  // The paper's scalp response, each force proportional to the speed just
+  // before contact: friction and absorption along that velocity, repulsion
+  // against it (section 2.1, steps 2-4).
+  double scalp_friction_n_s_per_m = 0, scalp_absorption_n_s_per_m = 0, scalp_repulsion_n_s_per_m = 0;
+  double coulomb_mu = 0.3;                    // the projection response's friction
+};
+
+}  // namespace hairlod

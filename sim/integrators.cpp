@@ -1,0 +1,227 @@
+#include "sim/integrators.h"
+
+#include <Eigen/Sparse>
+
+#include "sim/forces.h"
+
+namespace hairlod {
+namespace {
+
+using Vec3 = Eigen::Vector3d;
+
+// Roots at pose1; their velocity is their motion over the step.
+void pin_roots(HairState& s, const StepInputs& in) {
+  const size_t n = size_t(s.masses_per_strand);
+  for (size_t k = 0; k < s.root_head.size(); ++k) {
+    const Vec3 x1 = in.pose1 * s.root_head[k];
+    s.v[k * n] = (x1 - s.x[k * n]) / in.dt;
+    s.x[k * n] = x1;
+  }
+}
+
+int respond(HairState& s, const StepInputs& in, const std::vector<Vec3>& x_prev) {
+  if (!in.scalp || in.response != ContactResponse::projection) return 0;
+  return project_out_of_scalp(s, x_prev, *in.physics, *in.scalp, in.pose0, in.pose1);
+}
+
+StepStats paper_step(HairState& s, const StepInputs& in, StepScratch& w) {
+  StepStats st;
+  const HairPhysics& p = *in.physics;
+  total_forces(s, p, w.f);
+  if (in.scalp && in.response == ContactResponse::paper)
+    st.scalp_contacts = paper_scalp_response(s, p, *in.scalp, in.pose0, w.f);
+  w.x_prev = s.x;
+  for (size_t i = 0; i < s.x.size(); ++i) {
+    if (s.is_root(i)) continue;
+    s.v[i] += w.f[i] / s.mass_kg * in.dt;
+    s.x[i] += s.v[i] * in.dt;
+  }
+  pin_roots(s, in);
+  st.scalp_contacts += respond(s, in, w.x_prev);
+  return st;
+}
+
+StepStats verlet_step(HairState& s, const StepInputs& in, StepScratch& w) {
+  StepStats st;
+  const HairPhysics& p = *in.physics;
+  total_forces(s, p, w.f);
+  w.x_prev = s.x;
+  w.a_prev.resize(s.x.size());
+  for (size_t i = 0; i < s.x.size(); ++i) {
+    w.a_prev[i] = w.f[i] / s.mass_kg;
+    if (!s.is_root(i)) s.x[i] += s.v[i] * in.dt + 0.5 * in.dt * in.dt * w.a_prev[i];
+  }
+  pin_roots(s, in);
+  // The new acceleration with the velocity predicted to the end of the step.
+  std::vector<Vec3>& v_now = w.v_now;
+  v_now = s.v;
+  for (size_t i = 0; i < s.x.size(); ++i)
+    if (!s.is_root(i)) s.v[i] = v_now[i] + in.dt * w.a_prev[i];
+  total_forces(s, p, w.f);
+  for (size_t i = 0; i < s.x.size(); ++i)
+    if (!s.is_root(i)) s.v[i] = v_now[i] + 0.5 * in.dt * (w.a_prev[i] + w.f[i] / s.mass_kg);
+  st.scalp_contacts = respond(s, in, w.x_prev);
+  return st;
+}
+
+// Spring Jacobian block for segment d with rest length L: df_i/dx_j.
+Eigen::Matrix3d spring_block(const Vec3& d, double k, double rest) {
+  const double len = d.norm();
+  const Vec3 u = d / len;
+  const Eigen::Matrix3d uu = u * u.transpose();
+  // Transverse term only when stretched (otherwise indefinite: Choi and Ko).
+  const double transverse = len > rest ? k * (1 - rest / len) : 0.0;
+  return k * uu + transverse * (Eigen::Matrix3d::Identity() - uu);
+}
+
+StepStats implicit_euler_step(HairState& s, const StepInputs& in, StepScratch& w) {
+  StepStats st;
+  const HairPhysics& p = *in.physics;
+  const int n = s.masses_per_strand, dofs = 3 * (n - 1);
+  const double dt = in.dt, k = p.stiffness_n_per_m, c = p.spring_damping_n_s_per_m;
+  w.x_prev = s.x;
+  pin_roots(s, in);  // the roots' new positions and velocities enter the solve as known
+  total_forces(s, p, w.f);
+  std::vector<Eigen::Triplet<double>> t;
+  Eigen::SparseMatrix<double> A(dofs, dofs);
+  Eigen::VectorXd b(dofs);
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
+  for (int strand = 0; strand < s.strands(); ++strand) {
+    const size_t base = size_t(strand) * n;
+    t.clear();
+    for (int m = 1; m < n; ++m) {
+      b.segment<3>(3 * (m - 1)) = dt * w.f[base + m];  // air friction's -c v is in f, its -c dv on the diagonal
+      for (int r = 0; r < 3; ++r) t.emplace_back(3 * (m - 1) + r, 3 * (m - 1) + r, s.mass_kg + dt * p.air_friction_n_s_per_m);
+    }
+    // Each segment (m - 1, m): A += (dt^2 K_e + dt c uu) on the four blocks; b += dt^2 K v.
+    for (int m = 1; m < n; ++m) {
+      const size_t i = base + m - 1, j = base + m;
+      const Vec3 d = s.x[j] - s.x[i];
+      if (d.norm() == 0) continue;
+      const Vec3 u = d.normalized();
+      const Eigen::Matrix3d J = dt * dt * spring_block(d, k, s.rest_length_m) + dt * c * u * u.transpose();
+      const Vec3 kv = spring_block(d, k, s.rest_length_m) * (s.v[j] - s.v[i]);
+      // Rows of mass j (index m) and mass i (index m - 1; the root is not a dof).
+      b.segment<3>(3 * (m - 1)) -= dt * dt * kv;
+      if (m > 1) b.segment<3>(3 * (m - 2)) += dt * dt * kv;
+      for (int r = 0; r < 3; ++r)
+        for (int q = 0; q < 3; ++q) {
+          t.emplace_back(3 * (m - 1) + r, 3 * (m - 1) + q, J(r, q));
+          if (m > 1) {
+            t.emplace_back(3 * (m - 2) + r, 3 * (m - 2) + q, J(r, q));
+            t.emplace_back(3 * (m - 1) + r, 3 * (m - 2) + q, -J(r, q));
+            t.emplace_back(3 * (m - 2) + r, 3 * (m - 1) + q, -J(r, q));
+          }
+        }
+    }
+    A.setFromTriplets(t.begin(), t.end());
+    if (strand == 0) solver.analyzePattern(A);
+    solver.factorize(A);
+    const Eigen::VectorXd dv = solver.solve(b);
+    for (int m = 1; m < n; ++m) {
+      s.v[base + m] += dv.segment<3>(3 * (m - 1));
+      s.x[base + m] += dt * s.v[base + m];
+    }
+  }
+  st.scalp_contacts = respond(s, in, w.x_prev);
+  return st;
+}
+
+// External forces of the position-based integrators: gravity, air and
+// bending (the springs are their constraints).
+void external_forces(const HairState& s, const HairPhysics& p, std::vector<Vec3>& f) {
+  f.assign(s.x.size(), Vec3::Zero());
+  add_gravity(s, p, f);
+  add_air_friction(s, p, f);
+  add_bending(s, p, f);
+}
+
+StepStats xpbd_step(HairState& s, const StepInputs& in, StepScratch& w) {
+  StepStats st;
+  const HairPhysics& p = *in.physics;
+  const double dt = in.dt, inv_m = 1 / s.mass_kg, alpha = 1 / (p.stiffness_n_per_m * dt * dt);
+  external_forces(s, p, w.f);
+  w.x_prev = s.x;
+  for (size_t i = 0; i < s.x.size(); ++i)
+    if (!s.is_root(i)) s.v[i] += dt * inv_m * w.f[i], s.x[i] += dt * s.v[i];
+  pin_roots(s, in);
+  // Gauss-Seidel sweeps from the root, lambda accumulated per constraint
+  // within the step (XPBD: dlambda = (-C - alpha lambda) / (w_i + w_j + alpha)).
+  const size_t n = size_t(s.masses_per_strand);
+  w.lambda.assign(s.x.size(), 0.0);
+  for (int sweep = 0; sweep < in.xpbd_iterations; ++sweep)
+  for (size_t i = 0; i + 1 < s.x.size(); ++i) {
+    if ((i + 1) % n == 0) continue;
+    const Vec3 d = s.x[i + 1] - s.x[i];
+    const double len = d.norm();
+    if (len == 0) continue;
+    const double wi = s.is_root(i) ? 0 : inv_m;
+    const double dlambda = (-(len - s.rest_length_m) - alpha * w.lambda[i]) / (wi + inv_m + alpha);
+    w.lambda[i] += dlambda;
+    const Vec3 corr = dlambda * d / len;  // gradient of C = |x_j - x_i| - L is -u for i, +u for j
+    s.x[i] -= wi * corr;
+    s.x[i + 1] += inv_m * corr;
+  }
+  for (size_t i = 0; i < s.x.size(); ++i)
+    if (!s.is_root(i)) s.v[i] = (s.x[i] - w.x_prev[i]) / dt;
+  st.scalp_contacts = respond(s, in, w.x_prev);
+  return st;
+}
+
+StepStats ftl_step(HairState& s, const StepInputs& in, StepScratch& w) {
+  StepStats st;
+  const HairPhysics& p = *in.physics;
+  const double dt = in.dt;
+  std::vector<Vec3>& ext = w.f;
+  external_forces(s, p, ext);
+  w.x_prev = s.x;
+  std::vector<Vec3>& predicted = w.a_prev;
+  predicted.resize(s.x.size());
+  for (size_t i = 0; i < s.x.size(); ++i) predicted[i] = s.x[i] + dt * s.v[i] + dt * dt / s.mass_kg * ext[i];
+  pin_roots(s, in);
+  const size_t n = size_t(s.masses_per_strand);
+  for (size_t i = 0; i < s.x.size(); ++i) {
+    if (s.is_root(i)) {
+      predicted[i] = s.x[i];
+      continue;
+    }
+    const Vec3 d = predicted[i] - s.x[i - 1];
+    const double len = d.norm();
+    s.x[i] = len > 0 ? Vec3(s.x[i - 1] + s.rest_length_m * d / len) : Vec3(s.x[i - 1] + s.rest_length_m * Vec3(0, -1, 0));
+  }
+  // v_i = (x_i - x_prev_i) / dt - damping * d_{i+1} / dt, d = the child's correction.
+  for (size_t i = 0; i < s.x.size(); ++i) {
+    if (s.is_root(i)) continue;
+    Vec3 v = (s.x[i] - w.x_prev[i]) / dt;
+    if ((i + 1) % n) v -= in.ftl_damping * (s.x[i + 1] - predicted[i + 1]) / dt;
+    s.v[i] = v;
+  }
+  st.scalp_contacts = respond(s, in, w.x_prev);
+  return st;
+}
+
+}  // namespace
+
+const char* integrator_name(Integrator i) {
+  switch (i) {
+    case Integrator::paper: return "paper";
+    case Integrator::verlet: return "verlet";
+    case Integrator::implicit_euler: return "implicit_euler";
+    case Integrator::xpbd: return "xpbd";
+    case Integrator::ftl: return "ftl";
+  }
+  return "?";
+}
+
+StepStats step(Integrator method, HairState& s, const StepInputs& in, StepScratch& scratch) {
+  switch (method) {
+    case Integrator::paper: return paper_step(s, in, scratch);
+    case Integrator::verlet: return verlet_step(s, in, scratch);
+    case Integrator::implicit_euler: return implicit_euler_step(s, in, scratch);
+    case Integrator::xpbd: return xpbd_step(s, in, scratch);
+    case Integrator::ftl: return ftl_step(s, in, scratch);
+  }
+  return {};
+}
+
+}  // namespace hairlod
