@@ -21,7 +21,7 @@ DEMO_OUT := results/demo
 all: build
 
 help:
-	@echo "make demo   install dependencies, build, inspect and preprocess the built-in synthetic head"
+	@echo "make demo   install dependencies, build, preprocess the built-in synthetic head, simulate 3 s of head shake on it"
 	@echo "make test   install dependencies, build, run every test (ctest)"
 	@echo "make deps   install the Debian packages listed in this Makefile (apt-get)"
 	@echo "make build  configure and build into $(BUILD_DIR)/ (PRESET=$(PRESET))"
@@ -65,7 +65,10 @@ demo: build
 	cp $(BUILD_DIR)/demo/package/manifest.json $(BUILD_DIR)/demo/package/quality.png $(DEMO_OUT)/
 	$(BUILD_DIR)/bin/scalp_tools render $(BUILD_DIR)/demo/package --out $(DEMO_OUT)/render.png --view all --size 640x640
 	$(BUILD_DIR)/bin/scalp_tools hair-textures --out $(DEMO_OUT)
-	@echo "demo: package in $(BUILD_DIR)/demo/package; manifest, quality.png and renders in $(DEMO_OUT)/"
+	$(BUILD_DIR)/bin/hairsim run --scene assets/scenes/demo_shake.json --out $(BUILD_DIR)/demo/shake
+	@mkdir -p $(DEMO_OUT)/shake
+	cp $(BUILD_DIR)/demo/shake/frame_*.png $(BUILD_DIR)/demo/shake/scene.json $(DEMO_OUT)/shake/
+	@echo "demo: package in $(BUILD_DIR)/demo/package, head-shake frames in $(BUILD_DIR)/demo/shake; manifest, quality.png, renders and shake frames in $(DEMO_OUT)/"
 
 test: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)

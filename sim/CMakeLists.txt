@@ -1,12 +1,22 @@
 # hairsim: skeletons, forces, integrators, LOD geometry. Never links CGAL.
 add_library(hairlod_sim STATIC
+  bench_stability.cpp
+  bench_table1.cpp
   forces.cpp
   grow_skeletons.cpp
+  hair_contact.cpp
+  hair_geometry.cpp
+  head_motion.cpp
   integrators.cpp
+  run_command.cpp
+  run_scene.cpp
   scalp_contact.cpp
+  scene.cpp
+  stability_command.cpp
+  table1_command.cpp
 )
 target_include_directories(hairlod_sim PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(hairlod_sim PUBLIC hairlod_core PRIVATE hairlod_warnings)
+target_link_libraries(hairlod_sim PUBLIC hairlod_core hairlod_render CLI11::CLI11 nlohmann_json::nlohmann_json PRIVATE hairlod_warnings)
 
 add_executable(hairsim main.cpp)
 target_link_libraries(hairsim PRIVATE hairlod_sim CLI11::CLI11 hairlod_warnings)

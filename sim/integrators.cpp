@@ -80,8 +80,10 @@ StepStats implicit_euler_step(HairState& s, const StepInputs& in, StepScratch& w
   const int n = s.masses_per_strand, dofs = 3 * (n - 1);
   const double dt = in.dt, k = p.stiffness_n_per_m, c = p.spring_damping_n_s_per_m;
   w.x_prev = s.x;
-  pin_roots(s, in);  // the roots' new positions and velocities enter the solve as known
+  // Forces at the start of the step; the roots' motion enters through the
+  // dt^2 K v term with their new velocities (pinning first counted it twice).
   total_forces(s, p, w.f);
+  pin_roots(s, in);
   std::vector<Eigen::Triplet<double>> t;
   Eigen::SparseMatrix<double> A(dofs, dofs);
   Eigen::VectorXd b(dofs);
@@ -180,14 +182,23 @@ StepStats ftl_step(HairState& s, const StepInputs& in, StepScratch& w) {
   for (size_t i = 0; i < s.x.size(); ++i) predicted[i] = s.x[i] + dt * s.v[i] + dt * dt / s.mass_kg * ext[i];
   pin_roots(s, in);
   const size_t n = size_t(s.masses_per_strand);
+  // Scalp contact inside the sweep, on each predicted position before its
+  // length is restored, so the chain stays at rest length.
+  const bool collide = in.scalp && in.response == ContactResponse::projection;
+  const ScalpContact::StepPoses poses(in.pose0, in.pose1), end_poses(in.pose1, in.pose1);
   for (size_t i = 0; i < s.x.size(); ++i) {
     if (s.is_root(i)) {
       predicted[i] = s.x[i];
       continue;
     }
+    if (collide && push_out_of_scalp(*in.scalp, poses, p, w.x_prev[i], predicted[i], nullptr)) ++st.scalp_contacts;
     const Vec3 d = predicted[i] - s.x[i - 1];
     const double len = d.norm();
     s.x[i] = len > 0 ? Vec3(s.x[i - 1] + s.rest_length_m * d / len) : Vec3(s.x[i - 1] + s.rest_length_m * Vec3(0, -1, 0));
+    // The length constraint can swing the mass through the surface: the
+    // segment from its parent is checked too (at the end pose) and the mass
+    // moved out along the normal by its depth.
+    if (collide) push_out_of_scalp(*in.scalp, end_poses, p, s.x[i - 1], s.x[i], nullptr, true);
   }
   // v_i = (x_i - x_prev_i) / dt - damping * d_{i+1} / dt, d = the child's correction.
   for (size_t i = 0; i < s.x.size(); ++i) {
@@ -196,7 +207,6 @@ StepStats ftl_step(HairState& s, const StepInputs& in, StepScratch& w) {
     if ((i + 1) % n) v -= in.ftl_damping * (s.x[i + 1] - predicted[i + 1]) / dt;
     s.v[i] = v;
   }
-  st.scalp_contacts = respond(s, in, w.x_prev);
   return st;
 }
 

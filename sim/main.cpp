@@ -3,14 +3,22 @@
 
 #include "cli/run_cli.h"
 #include "core/version.h"
+#include "sim/run_command.h"
+#include "sim/stability_command.h"
+#include "sim/table1_command.h"
 
 int main(int argc, char** argv) {
   CLI::App app(
       "hairsim: grow mass-spring hair skeletons on a scalp package (from scalp_tools\n"
       "preprocess) and simulate them. Metres, seconds, kilograms; head frame +Y up, +Z front.\n"
-      "This build has no simulation subcommands yet; errors print one line, exit 2.",
+      "Errors print one line, exit 2.",
       "hairsim");
   app.set_version_flag("--version", std::string("hairsim (hairlod) ") + hairlod::kVersion);
   app.require_subcommand(1);
+  hairlod::add_run_command(app);
+  CLI::App* bench = app.add_subcommand("bench", "Benchmarks: the paper's Table 1, integrator stability");
+  bench->require_subcommand(1);
+  hairlod::add_bench_table1_command(*bench);
+  hairlod::add_bench_stability_command(*bench);
   return hairlod::run_cli(app, argc, argv);
 }

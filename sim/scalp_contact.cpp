@@ -47,21 +47,22 @@ ScalpContact::~ScalpContact() = default;
 ScalpContact::ScalpContact(ScalpContact&&) noexcept = default;
 ScalpMethod ScalpContact::method() const { return impl_->method; }
 
-bool ScalpContact::touching(const Eigen::Isometry3d& pose, const Eigen::Vector3d& x) const {
-  return impl_->method != ScalpMethod::none && impl_->at(pose.inverse() * x).hit;
+bool ScalpContact::touching(const Eigen::Isometry3d& head_from_world, const Eigen::Vector3d& x) const {
+  return impl_->method != ScalpMethod::none && impl_->at(head_from_world * x).hit;
 }
 
-bool ScalpContact::reached(const Eigen::Isometry3d& pose0, const Eigen::Vector3d& x0, const Eigen::Isometry3d& pose1,
-                           const Eigen::Vector3d& x1, Eigen::Vector3d& surface, Eigen::Vector3d& normal) const {
+bool ScalpContact::reached(const StepPoses& poses, const Eigen::Vector3d& x0, const Eigen::Vector3d& x1,
+                           Eigen::Vector3d& surface, Eigen::Vector3d& normal) const {
   const Impl& im = *impl_;
   if (im.method == ScalpMethod::none) return false;
-  const Eigen::Vector3d h1 = pose1.inverse() * x1;
+  const Eigen::Isometry3d& pose1 = poses.pose1;
+  const Eigen::Vector3d h1 = poses.head_from_world1 * x1;
   if (im.swept) {
-    const SweptHit h = im.swept->query(pose0.inverse() * x0, h1);
+    const SweptHit h = im.swept->query(poses.head_from_world0 * x0, h1);
     if (!h.hit) return false;
-    // The contact point on the triangle's plane nearest to where the mass ended.
-    const Eigen::Vector3d on_plane = h1 - (h1 - h.point).dot(h.normal) * h.normal;
-    surface = pose1 * on_plane, normal = pose1.linear() * h.normal;
+    // Where the path met the scalp (the first contact): a mass is never put
+    // anywhere its path did not go.
+    surface = pose1 * h.point, normal = pose1.linear() * h.normal;
     return true;
   }
   const PointHit h = im.at(h1);
@@ -75,8 +76,9 @@ int paper_scalp_response(HairState& s, const HairPhysics& p, const ScalpContact&
   if (scalp.method() == ScalpMethod::none) return 0;
   const double c = p.scalp_friction_n_s_per_m + p.scalp_absorption_n_s_per_m - p.scalp_repulsion_n_s_per_m;
   int contacts = 0;
+  const Eigen::Isometry3d head_from_world = pose.inverse();
   for (size_t i = 0; i < s.x.size(); ++i) {
-    if (s.is_root(i) || !scalp.touching(pose, s.x[i])) continue;
+    if (s.is_root(i) || !scalp.touching(head_from_world, s.x[i])) continue;
     const Eigen::Vector3d before = s.v[i];
     s.v[i].setZero();
     f[i] += c * before;
@@ -85,25 +87,31 @@ int paper_scalp_response(HairState& s, const HairPhysics& p, const ScalpContact&
   return contacts;
 }
 
+bool push_out_of_scalp(const ScalpContact& scalp, const ScalpContact::StepPoses& poses, const HairPhysics& p,
+                       const Eigen::Vector3d& x0, Eigen::Vector3d& x, Eigen::Vector3d* v, bool along_normal) {
+  Eigen::Vector3d surface, n;
+  if (!scalp.reached(poses, x0, x, surface, n)) return false;
+  const double height = (x - surface).dot(n);
+  if (height < kSkin_m) x = along_normal ? Eigen::Vector3d(x + (kSkin_m - height) * n) : Eigen::Vector3d(surface + kSkin_m * n);
+  if (!v) return true;
+  const double vn = v->dot(n);
+  if (vn < 0) {
+    *v -= vn * n;
+    const Eigen::Vector3d vt = *v - v->dot(n) * n;
+    const double t = vt.norm(), cut = p.coulomb_mu * -vn;
+    *v -= t > cut ? Eigen::Vector3d((cut / t) * vt) : vt;
+  }
+  return true;
+}
+
 int project_out_of_scalp(HairState& s, const std::vector<Eigen::Vector3d>& x_prev, const HairPhysics& p,
                          const ScalpContact& scalp, const Eigen::Isometry3d& pose0, const Eigen::Isometry3d& pose1) {
   if (scalp.method() == ScalpMethod::none) return 0;
-  int moved = 0;
-  Eigen::Vector3d surface, n;
-  for (size_t i = 0; i < s.x.size(); ++i) {
-    if (s.is_root(i) || !scalp.reached(pose0, x_prev[i], pose1, s.x[i], surface, n)) continue;
-    // Back onto the surface (only if the mass is behind it), then the velocity.
-    if ((s.x[i] - surface).dot(n) < 0) s.x[i] = surface;
-    const double vn = s.v[i].dot(n);
-    if (vn < 0) {
-      s.v[i] -= vn * n;
-      Eigen::Vector3d vt = s.v[i] - s.v[i].dot(n) * n;
-      const double t = vt.norm(), cut = p.coulomb_mu * -vn;
-      s.v[i] -= t > cut ? (cut / t) * vt : vt;
-    }
-    ++moved;
-  }
-  return moved;
+  const ScalpContact::StepPoses poses(pose0, pose1);
+  int touched = 0;
+  for (size_t i = 0; i < s.x.size(); ++i)
+    if (!s.is_root(i) && push_out_of_scalp(scalp, poses, p, x_prev[i], s.x[i], &s.v[i])) ++touched;
+  return touched;
 }
 
 }  // namespace hairlod

@@ -27,14 +27,22 @@ class ScalpContact {
   ScalpContact(ScalpContact&&) noexcept;
   ScalpMethod method() const;
 
-  // Is the mass at world position x (head at `pose`) touching the scalp?
-  bool touching(const Eigen::Isometry3d& pose, const Eigen::Vector3d& x) const;
+  // Is the mass at world position x touching the scalp? head_from_world
+  // is the inverse of the head's pose.
+  bool touching(const Eigen::Isometry3d& head_from_world, const Eigen::Vector3d& x) const;
+
+  // The head's poses over a step and their inverses, computed once a step.
+  struct StepPoses {
+    Eigen::Isometry3d pose1, head_from_world0, head_from_world1;
+    StepPoses(const Eigen::Isometry3d& pose0, const Eigen::Isometry3d& p1)
+        : pose1(p1), head_from_world0(pose0.inverse()), head_from_world1(p1.inverse()) {}
+  };
 
   // Did the mass moving from x0 (head at pose0) to x1 (head at pose1) reach
   // the scalp? Discrete methods test x1; swept follows the path in the head
   // frame. On contact: the surface point and outward normal, world frame.
-  bool reached(const Eigen::Isometry3d& pose0, const Eigen::Vector3d& x0, const Eigen::Isometry3d& pose1,
-               const Eigen::Vector3d& x1, Eigen::Vector3d& surface, Eigen::Vector3d& normal) const;
+  bool reached(const StepPoses& poses, const Eigen::Vector3d& x0, const Eigen::Vector3d& x1, Eigen::Vector3d& surface,
+               Eigen::Vector3d& normal) const;
 
  private:
   struct Impl;
@@ -47,8 +55,21 @@ class ScalpContact {
 int paper_scalp_response(HairState& s, const HairPhysics& p, const ScalpContact& scalp,
                          const Eigen::Isometry3d& pose, std::vector<Eigen::Vector3d>& f);
 
-// The projection response after a step from x_prev: see above. Returns the
-// number of masses put back.
+// Masses are put back this far outside the surface (hair's own thickness and
+// a margin), so a resting mass is not left exactly on it.
+inline constexpr double kSkin_m = 0.0005;
+
+// The projection response for one mass that moved from x0 to x: on contact,
+// if x ended behind the surface it goes back to the contact point (plus the
+// skin), or with along_normal = true it moves out along the contact's
+// normal by its depth (a short move for a short path, e.g. a segment from
+// its parent); v (when given) loses its inward normal part and Coulomb
+// friction acts on the rest. Returns whether it touched.
+bool push_out_of_scalp(const ScalpContact& scalp, const ScalpContact::StepPoses& poses, const HairPhysics& p,
+                       const Eigen::Vector3d& x0, Eigen::Vector3d& x, Eigen::Vector3d* v, bool along_normal = false);
+
+// The projection response after a step from x_prev, for every non-root
+// mass. Returns the number of masses that touched.
 int project_out_of_scalp(HairState& s, const std::vector<Eigen::Vector3d>& x_prev, const HairPhysics& p,
                          const ScalpContact& scalp, const Eigen::Isometry3d& pose0, const Eigen::Isometry3d& pose1);
 

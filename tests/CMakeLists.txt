@@ -26,7 +26,11 @@ add_executable(hairlod_tests
   scalp_tools/test_package.cpp
   scalp_tools/test_preprocess_heads.cpp
   scalp_tools/test_root_uniformity.cpp
+  sim/test_head_motion.cpp
   sim/test_integrators.cpp
+  sim/test_run_scene.cpp
+  sim/test_scene.cpp
+  sim/test_stability.cpp
 )
 target_include_directories(hairlod_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hairlod_tests PRIVATE scalp_tools_commands hairlod_reference hairlod_sim TinyGLTF::TinyGLTF GTest::gtest_main hairlod_warnings)

@@ -5,6 +5,8 @@
   plot.py quality DATA.json OUT.png          scalp angle histograms and roots (top, back)
   plot.py collision SUMMARY.json SPEED.png TUNNEL.png
                                              queries/s against disagreement rate; tunnelled share
+  plot.py stability SUMMARY.json MAP.png ACCURACY.png
+                                             stable/unstable map per integrator; error against cost
 """
 import json
 import sys
@@ -12,6 +14,7 @@ import sys
 import matplotlib
 
 matplotlib.use("Agg")
+import matplotlib.patches  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 
 STYLE = {
@@ -136,8 +139,110 @@ def collision(summary_path, speed_path, tunnel_path):
     fig.savefig(tunnel_path, dpi=100)
 
 
+VERDICTS = [("stable", "#27ae60", "stable"), ("energy", "#8e44ad", "energy above the reference's"),
+            ("stretch", "#e67e22", "stretch >= limit"), ("nan", "#2c3e50", "NaN / overflow")]
+METHOD_COLOURS = ["#c0392b", "#2471a3", "#17a589", "#d4ac0d", "#7d3c98", "#000000", "#7f8c8d", "#e67e22"]
+
+
+def dt_label(dt):
+    return "1/%d" % round(1 / dt)
+
+
+def percent(x):
+    return "%.0f%%" % (100 * x) if x < 100 else "%.0e%%" % (100 * x)
+
+
+def stability_map(s, path):
+    dts, ks = s["dts_s"], s["stiffnesses_n_per_m"]
+    methods = [m["name"] for m in s["methods"]]
+    limit = s["stretch_limit"]
+    ref_stretch = {r["stiffness_n_per_m"]: r["max_stretch"] for r in s["references"]}
+    colour = {v: c for v, c, _ in VERDICTS}
+    cols = min(4, len(methods))
+    rows_n = (len(methods) + cols - 1) // cols
+    fig, axes = plt.subplots(rows_n, cols, figsize=(4.6 * cols, 4.2 * rows_n), squeeze=False)
+    for ax, name in zip(axes.flat, methods):
+        for r in s["rows"]:
+            if r["method"] != name:
+                continue
+            i, j = dts.index(r["dt_s"]), ks.index(r["stiffness_n_per_m"])
+            ax.add_patch(matplotlib.patches.Rectangle((i - 0.5, j - 0.5), 1, 1, color=colour[r["verdict"]]))
+            flags = "".join(f for f, ok in (("S", r["stretch_ok"]), ("E", r["energy_ok"])) if not ok)
+            text = "NaN\n%.2fs" % (r["steps_run"] * r["dt_s"]) if not r["finite"] else (flags or "ok") + "\n" + percent(r["max_stretch"])
+            ax.text(i, j, text, ha="center", va="center", fontsize=6.5, color="white")
+        for j, k in enumerate(ks):
+            if ref_stretch[k] >= limit:  # the converged springs themselves stretch too far
+                ax.add_patch(matplotlib.patches.Rectangle((-0.5, j - 0.5), len(dts), 1, fill=False, hatch="//",
+                                                          edgecolor="#ffffff", lw=0, alpha=0.5))
+        ax.set_xlim(-0.5, len(dts) - 0.5)
+        ax.set_ylim(-0.5, len(ks) - 0.5)
+        ax.set_xticks(range(len(dts)), [dt_label(d) for d in dts], fontsize=7)
+        ax.set_yticks(range(len(ks)), ["%.0e\n(ref %s)" % (k, percent(ref_stretch[k])) for k in ks], fontsize=7)
+        ax.set_xlabel("time step (s)")
+        ax.set_ylabel("spring stiffness (N/m)")
+        ax.set_title(name)
+    for ax in list(axes.flat)[len(methods):]:
+        ax.axis("off")
+    handles = [matplotlib.patches.Patch(color=c, label=label) for _, c, label in VERDICTS]
+    handles.append(matplotlib.patches.Patch(facecolor="#bbbbbb", hatch="//", label="reference stretches too"))
+    fig.legend(handles=handles, loc="lower right", fontsize=8, title="cell: failed checks (S stretch, E energy),\nmax stretch")
+    sc = s["scenario"]
+    fig.suptitle("Stability over %g s: %d strands x %d masses, head shaking %g deg at %g Hz; stable = finite, stretch < %s, "
+                 "energy <= reference max + %.1e J" % (sc["duration_s"], sc["strands"], sc["masses"], sc["shake_deg"],
+                                                       sc["shake_hz"], percent(limit), s["energy_tolerance_j"]), fontsize=9)
+    fig.tight_layout(rect=(0, 0, 1, 0.96))
+    fig.savefig(path, dpi=100)
+
+
+def stability_accuracy(s, path):
+    ks = s["stiffnesses_n_per_m"]
+    methods = [m["name"] for m in s["methods"]]
+    cols = min(3, len(ks))
+    rows_n = (len(ks) + cols - 1) // cols
+    fig, axes = plt.subplots(rows_n, cols, figsize=(5.2 * cols, 4.3 * rows_n), squeeze=False)
+    for ax, k in zip(axes.flat, ks):
+        for c, name in enumerate(methods):
+            pts = sorted((r for r in s["rows"] if r["method"] == name and r["stiffness_n_per_m"] == k
+                          and r["error_mean_m"] is not None and r["error_mean_m"] < 1.0), key=lambda r: r["cost_s_per_sim_s"])
+            if not pts:
+                continue
+            colour = METHOD_COLOURS[c % len(METHOD_COLOURS)]
+            ax.plot([r["cost_s_per_sim_s"] for r in pts], [r["error_mean_m"] for r in pts], color=colour, lw=1, label=name)
+            for r in pts:
+                ax.scatter([r["cost_s_per_sim_s"]], [r["error_mean_m"]], s=28, edgecolors=colour,
+                           facecolors=colour if r["stable"] else "none", zorder=3)
+        ref = next(r for r in s["references"] if r["stiffness_n_per_m"] == k)
+        check = [d for d in ref["check_difference_m"] if d is not None]
+        if check:
+            ax.axhline(sum(check) / len(check), color="#999999", ls=":", lw=1)
+            ax.text(0.01, sum(check) / len(check), " reference check", transform=ax.get_yaxis_transform(), fontsize=7,
+                    color="#666666", va="bottom")
+        ax.axvline(1.0, color="#999999", ls="--", lw=0.8)
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_title("k = %.0e N/m (reference: Verlet, dt %.2g s)" % (k, ref["dt_s"]), fontsize=9)
+        ax.set_xlabel("cost: wall s per simulated s (one core; dashed: real time)")
+        ax.set_ylabel("RMS distance to the reference (m)")
+        ax.grid(True, which="both", alpha=0.25)
+        ax.legend(fontsize=7, loc="best")
+    for ax in list(axes.flat)[len(ks):]:
+        ax.axis("off")
+    fig.suptitle("Accuracy against cost, one point per time step (filled: stable, hollow: failed a check; errors >= 1 m "
+                 "and NaN left out); error = mean over t = %s s" % ", ".join("%g" % t for t in s["sample_times_s"]),
+                 fontsize=9)
+    fig.tight_layout(rect=(0, 0, 1, 0.96))
+    fig.savefig(path, dpi=100)
+
+
+def stability(summary_path, map_path, accuracy_path):
+    s = json.load(open(summary_path))
+    stability_map(s, map_path)
+    stability_accuracy(s, accuracy_path)
+
+
 def main(argv):
-    commands = {"roots-study": (roots_study, 2), "quality": (quality, 2), "collision": (collision, 3)}
+    commands = {"roots-study": (roots_study, 2), "quality": (quality, 2), "collision": (collision, 3),
+                "stability": (stability, 3)}
     if len(argv) < 2 or argv[1] not in commands or len(argv) != 2 + commands[argv[1]][1]:
         print(__doc__, file=sys.stderr)
         return 2

@@ -156,3 +156,27 @@ set_tests_properties(compare_collision.summary_keys PROPERTIES FIXTURES_REQUIRED
 cli_test(bad_compare_collision.missing 2 "no_such_package.*no head.glb" 10
          ${SCALP} compare-collision --package ${PKG}/no_such_package --out ${PKG}/collision_missing)
 set_tests_properties(cli.bad_compare_collision.missing PROPERTIES ENVIRONMENT "EXPECT_ABSENT=${PKG}/collision_missing")
+
+# hairsim: a small scene run (frames, index, a render), bad scenes, the two
+# benchmarks in their quick forms.
+foreach(scene small bad_key no_package)
+  configure_file(${CMAKE_CURRENT_SOURCE_DIR}/cli/scenes/${scene}.json.in ${PKG}/scenes/${scene}.json @ONLY)
+endforeach()
+cli_test(hairsim.run_small 0 "20 strands x 40 masses, 15 frames.*1 renders" 60
+         ${HAIRSIM} run --scene ${PKG}/scenes/small.json --out ${PKG}/run_small)
+set_tests_properties(cli.hairsim.run_small PROPERTIES FIXTURES_REQUIRED synthetic_package)
+cli_test(hairsim.run_bad_key 2 "bad_key.json: unknown key \"forces.airfriction\"" 10
+         ${HAIRSIM} run --scene ${PKG}/scenes/bad_key.json --out ${PKG}/run_bad_key)
+set_tests_properties(cli.hairsim.run_bad_key PROPERTIES ENVIRONMENT "EXPECT_ABSENT=${PKG}/run_bad_key")
+cli_test(hairsim.run_no_package 2 "no_such_package.*no head.glb" 10
+         ${HAIRSIM} run --scene ${PKG}/scenes/no_package.json --out ${PKG}/run_no_package)
+set_tests_properties(cli.hairsim.run_no_package PROPERTIES ENVIRONMENT "EXPECT_ABSENT=${PKG}/run_no_package")
+cli_test(hairsim.run_missing_scene 2 "nowhere.json" 10 ${HAIRSIM} run --scene ${PKG}/nowhere.json --out ${PKG}/run_nowhere)
+cli_test(preprocess.table1_scalp 0 "wrote" 60
+         ${SCALP} preprocess --input ${HAIRLOD_SYNTHETIC_HEAD} --scalp-triangles 104 --out ${PKG}/table1)
+set_tests_properties(cli.preprocess.table1_scalp PROPERTIES FIXTURES_SETUP table1_package)
+cli_test(hairsim.bench_table1_quick 0 "100 clusters SC\\+HC fast.*wrote" 120
+         ${HAIRSIM} bench table1 --package ${PKG}/table1 --out ${PKG}/table1_bench --frames 2 --paper-frames 1)
+set_tests_properties(cli.hairsim.bench_table1_quick PROPERTIES FIXTURES_REQUIRED table1_package)
+cli_test(hairsim.bench_stability_quick 0 "wrote" 120
+         ${HAIRSIM} bench stability --quick --out ${PKG}/stability)

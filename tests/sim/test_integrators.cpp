@@ -156,3 +156,25 @@ TEST(Integrators, ImplicitEulerIsStableFarBeyondTheExplicitLimit) {
   std::printf("implicit Euler, dt = 1/30 s, 3 s hanging: stretch %.3f %%\n", 100 * max_stretch(s));
   EXPECT_LT(max_stretch(s), 0.1);
 }
+
+TEST(Integrators, RigidTranslationStaysRigid) {
+  // Root and mass moving together at 1 m/s with no force: nothing may kick
+  // the mass (implicit Euler once counted the root's motion twice: 1.91 m/s).
+  for (Integrator method : {Integrator::paper, Integrator::verlet, Integrator::implicit_euler, Integrator::xpbd,
+                            Integrator::ftl}) {
+    HairState s = oscillator(1e-5, 0);
+    s.v[1] = Eigen::Vector3d(1, 0, 0);
+    HairPhysics p;
+    p.gravity_mps2 = 0, p.air_friction_n_s_per_m = 0, p.stiffness_n_per_m = 100;
+    StepInputs in;
+    in.physics = &p, in.dt = 1e-3;
+    StepScratch w;
+    for (int i = 1; i <= 100; ++i) {
+      in.pose0 = in.pose1;
+      in.pose1 = Eigen::Isometry3d(Eigen::Translation3d(1e-3 * i, 0, 0));
+      step(method, s, in, w);
+    }
+    EXPECT_NEAR(s.v[1].x(), 1.0, 1e-6) << integrator_name(method);
+    EXPECT_LT(max_stretch(s), 1e-6) << integrator_name(method);
+  }
+}

@@ -1,0 +1,113 @@
+#include "sim/run_command.h"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "core/error.h"
+#include "io/atomic_write.h"
+#include "io/write_png.h"
+#include "render/offscreen_gl.h"
+#include "render/render_scene.h"
+#include "sim/hair_geometry.h"
+#include "sim/run_scene.h"
+
+namespace hairlod {
+namespace {
+
+TriMesh posed(TriMesh m, const Eigen::Isometry3d& pose) {
+  for (auto& v : m.vertices) v = pose * v;
+  return m;
+}
+
+// A bar on a terminal, a line every 10 % otherwise.
+void show_progress(int frame, int frames) {
+  static const bool tty = isatty(2);
+  const int percent = 100 * frame / frames;
+  if (tty) {
+    const int filled = percent / 5;
+    std::fprintf(stderr, "\rhairsim run: [%.*s%.*s] %3d%% frame %d/%d", filled, "####################", 20 - filled,
+                 "....................", percent, frame, frames);
+    if (frame == frames) std::fprintf(stderr, "\n");
+  } else if (frame == frames || 10 * frame / frames != 10 * (frame - 1) / frames) {
+    std::fprintf(stderr, "hairsim run: %3d%% frame %d/%d\n", percent, frame, frames);
+  }
+}
+
+nlohmann::json pose_json(const Eigen::Isometry3d& p) {
+  const Eigen::Quaterniond q(p.linear());
+  return {{"rotation_wxyz", {q.w(), q.x(), q.y(), q.z()}},
+          {"translation_m", {p.translation().x(), p.translation().y(), p.translation().z()}}};
+}
+
+}  // namespace
+
+void add_run_command(CLI::App& app) {
+  struct Options {
+    std::string scene, out;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand(
+      "run",
+      "Simulate a scene (JSON: package, hair, motion, wind, time, integrator, forces, collision,\n"
+      "outputs; unknown keys are errors). Writes DIR/frames.bin (float32 x y z of every mass, frame\n"
+      "after frame), DIR/frames.json (the index: frames, times, head poses, contacts, timings),\n"
+      "DIR/scene.json (the effective scene) and DIR/frame_NNNN.png for the scene's render_frames.");
+  cmd->add_option("--scene", o->scene, "Scene file (JSON)")->required();
+  cmd->add_option("--out", o->out, "Output folder")->required();
+  cmd->callback([o] {
+    const Scene scene = read_scene(o->scene);
+    const RunResult r = run_scene(scene, show_progress);
+    if (!r.finite) throw Error(o->scene + ": the simulation blew up (a mass position is not finite); try a smaller "
+                               "time step or more substeps, or another integrator");
+    const std::filesystem::path dir(o->out);
+    std::string bin;
+    nlohmann::json frames = nlohmann::json::array();
+    for (const RunFrame& f : r.kept) {
+      frames.push_back({{"index", f.index}, {"t_s", f.t_s}, {"offset_bytes", bin.size()}, {"head_pose", pose_json(f.pose)},
+                        {"scalp_contacts", f.scalp_contacts}, {"hair_pairs", f.hair_pairs}});
+      bin.append(reinterpret_cast<const char*>(f.positions.data()), f.positions.size() * sizeof(Eigen::Vector3f));
+    }
+    // Renders of the chosen frames: the posed head and scalp, the strands as lines.
+    const auto render_start = std::chrono::steady_clock::now();
+    int rendered = 0;
+    if (!scene.outputs.render_frames.empty()) {
+      const OffscreenGl gl;
+      RenderRequest req;
+      req.view = View::side;
+      req.width = scene.outputs.render_size[0], req.height = scene.outputs.render_size[1];
+      for (const RunFrame& f : r.kept) {
+        if (std::find(scene.outputs.render_frames.begin(), scene.outputs.render_frames.end(), f.index) ==
+            scene.outputs.render_frames.end())
+          continue;
+        const std::vector<GlPrimitive> prims = {triangle_mesh_primitive("head", posed(r.package.head, f.pose)),
+                                                triangle_mesh_primitive("scalp", posed(r.package.scalp, f.pose)),
+                                                strand_lines_primitive(f.positions, r.masses_per_strand)};
+        char name[32];
+        std::snprintf(name, sizeof name, "frame_%04d.png", f.index);
+        write_file_atomically(dir / name, png_bytes(render_scene(prims, req)));
+        ++rendered;
+      }
+    }
+    const double render_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - render_start).count();
+    const nlohmann::json index = {
+        {"format", "frames.bin: float32 x y z per mass, masses in strand order, frames in this order"},
+        {"strands", r.strands}, {"masses_per_strand", r.masses_per_strand}, {"frame_s", scene.time.frame_s},
+        {"frames_simulated", r.frames}, {"max_stretch", r.max_stretch}, {"frames", frames},
+        {"timings_s", {{"open", r.timings.open_s}, {"grow", r.timings.grow_s}, {"settle", r.timings.settle_s},
+                       {"simulate", r.timings.simulate_s}, {"render", render_s},
+                       {"ms_per_frame", 1e3 * r.timings.simulate_s / r.frames}, {"max_frame_ms", r.timings.max_frame_ms}}}};
+    write_file_atomically(dir / "frames.bin", bin);
+    write_file_atomically(dir / "frames.json", index.dump(2) + "\n");
+    write_file_atomically(dir / "scene.json", scene_to_json(scene).dump(2) + "\n");
+    std::fprintf(stderr, "hairsim run: %d strands x %d masses, %d frames in %.2f s (%.3f ms per frame, max %.3f), "
+                 "max stretch %.2f %%, %d renders; wrote %s\n", r.strands, r.masses_per_strand, r.frames,
+                 r.timings.simulate_s, 1e3 * r.timings.simulate_s / r.frames, r.timings.max_frame_ms, 100 * r.max_stretch,
+                 rendered, o->out.c_str());
+  });
+}
+
+}  // namespace hairlod
