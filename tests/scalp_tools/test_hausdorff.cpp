@@ -4,25 +4,17 @@
 
 #include "scalp_tools/cgal/remesh_scalp.h"
 #include "scalp_tools/preprocess.h"
-#include "support/test_paths.h"
+#include "support/scalps.h"
 
 using namespace hairlod;
 
 namespace {
 
-// n x n squares of side `side` metres in the plane z = 0, two triangles each;
-// the centre vertex lifted by `apex` (n even).
+// n x n squares of side `side` metres (support/scalps.h), the centre vertex
+// lifted by `apex` (n even).
 TriMesh grid(int n, double side, double apex = 0) {
-  TriMesh m;
-  for (int j = 0; j <= n; ++j)
-    for (int i = 0; i <= n; ++i)
-      m.vertices.emplace_back(i * side, j * side, (i == n / 2 && j == n / 2) ? apex : 0.0);
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      const int a = j * (n + 1) + i, b = a + 1, c = a + n + 1, d = c + 1;
-      m.faces.emplace_back(a, b, d);
-      m.faces.emplace_back(a, d, c);
-    }
+  TriMesh m = test::flat_patch(n * side, n);
+  m.vertices[size_t((n / 2) * (n + 1) + n / 2)].z() = apex;
   return m;
 }
 
