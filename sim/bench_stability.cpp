@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "sim/forces.h"
 #include "sim/grow_skeletons.h"
+#include "sim/head_motion.h"
 
 namespace hairlod {
 namespace {
@@ -31,11 +32,11 @@ PackageRoots cap_roots(const StabilityParams& p) {
   return r;
 }
 
-Eigen::Isometry3d head_pose(const StabilityParams& p, double t) {
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  pose.linear() = Eigen::AngleAxisd(p.shake_deg * M_PI / 180 * std::sin(2 * M_PI * p.shake_hz * t),
-                                    Eigen::Vector3d::UnitY()).toRotationMatrix();
-  return pose;
+// The head's "no" shake, as a scene's shake preset.
+MotionSpec shake(const StabilityParams& p) {
+  MotionSpec m;
+  m.preset = MotionPreset::shake, m.amplitude_deg = p.shake_deg, m.frequency_hz = p.shake_hz;
+  return m;
 }
 
 // Whole steps of dt to reach t; throws when t is not (close to) a multiple.
@@ -68,6 +69,7 @@ Run simulate(const StabilityMethod& method, double dt, double k, const Stability
   StepInputs in;
   in.physics = &physics, in.dt = dt, in.xpbd_iterations = method.xpbd_iterations, in.ftl_damping = method.ftl_damping;
   StepScratch scratch;
+  const MotionSpec motion = shake(p);
   Run r;
   r.steps = steps_to(p.duration_s, dt);
   std::vector<long> sample_steps;
@@ -75,8 +77,8 @@ Run simulate(const StabilityMethod& method, double dt, double k, const Stability
   const long watch_every = std::max(1L, std::lround(p.watch_s / dt));
   size_t next_sample = 0;
   for (long i = 0; i < r.steps; ++i) {
-    in.pose0 = head_pose(p, double(i) * dt);
-    in.pose1 = head_pose(p, double(i + 1) * dt);
+    in.pose0 = world_from_head(motion, double(i) * dt);
+    in.pose1 = world_from_head(motion, double(i + 1) * dt);
     const auto t0 = Clock::now();
     step(method.integrator, s, in, scratch);
     r.step_seconds += std::chrono::duration<double>(Clock::now() - t0).count();

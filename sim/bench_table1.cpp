@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "sim/hair_contact.h"
+#include "sim/head_motion.h"
 #include "sim/integrators.h"
 #include "sim/scalp_contact.h"
 
@@ -25,8 +26,10 @@ PaperFigure paper_figure(int row, int column) {
   return t[row][column];
 }
 
-Eigen::Isometry3d shake(double t) {
-  return Eigen::Isometry3d(Eigen::AngleAxisd(20 * M_PI / 180 * std::sin(2 * M_PI * t), Eigen::Vector3d::UnitY()));
+MotionSpec gentle_shake() {
+  MotionSpec m;
+  m.preset = MotionPreset::shake, m.amplitude_deg = 20, m.frequency_hz = 1;
+  return m;
 }
 
 int paper_substeps(const Table1Params& prm, const HairState& s) {
@@ -53,6 +56,7 @@ Table1Row run_row(const Package& pkg, const Table1Params& prm, int workload, int
   const int substeps = paper ? paper_substeps(prm, s) : prm.fast_substeps;
   in.dt = prm.frame_s / substeps;
   StepScratch scratch;
+  const MotionSpec motion = gentle_shake();
   Table1Row row{workloads[workload], kinds[collisions], paper ? "paper" : "fast"};
   row.frames = paper ? prm.paper_frames : prm.frames;
   row.substeps = substeps;
@@ -65,18 +69,10 @@ Table1Row run_row(const Package& pkg, const Table1Params& prm, int workload, int
   double t = 0;
   for (int frame = 0; frame < row.frames; ++frame) {
     const auto start = std::chrono::steady_clock::now();
-    if (hc && paper) {  // once per frame, as the paper
-      const auto found = hair_pairs(s, prm.hair_tolerance_m, BroadPhase::exhaustive);
-      paper_hair_response(s, prm.physics, found, in.dt);
-      pairs += long(found.size());
-    }
+    if (hc && paper) pairs += resolve_hair_contacts(s, in, BroadPhase::exhaustive, prm.hair_tolerance_m);  // once a frame
     for (int k = 0; k < substeps; ++k) {
-      in.pose0 = shake(t), in.pose1 = shake(t + in.dt);
-      if (hc && !paper) {  // before the step, as in run_scene
-        const auto found = hair_pairs(s, prm.hair_tolerance_m, BroadPhase::uniform_grid);
-        project_hair_pairs(s, found, prm.hair_tolerance_m, sc ? &scalp : nullptr, &prm.physics, in.pose0);
-        pairs += long(found.size());
-      }
+      in.pose0 = world_from_head(motion, t), in.pose1 = world_from_head(motion, t + in.dt);
+      if (hc && !paper) pairs += resolve_hair_contacts(s, in, BroadPhase::uniform_grid, prm.hair_tolerance_m);
       contacts += step(paper ? Integrator::paper : Integrator::ftl, s, in, scratch).scalp_contacts;
       t += in.dt;
     }

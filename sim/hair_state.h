@@ -34,4 +34,10 @@ struct HairPhysics {
   double coulomb_mu = 0.3;                    // the projection response's friction
 };
 
+// The paper's three contact forces together: (friction + absorption -
+// repulsion) * v_before.
+inline double paper_response_coefficient(const HairPhysics& p) {
+  return p.scalp_friction_n_s_per_m + p.scalp_absorption_n_s_per_m - p.scalp_repulsion_n_s_per_m;
+}
+
 }  // namespace hairlod

@@ -70,4 +70,11 @@ HeadVelocity head_velocity(const MotionSpec& motion, double t_s, double h) {
   return {(after.translation - before.translation) / (2.0 * h), turn.axis() * turn.angle() / (2.0 * h)};
 }
 
+Eigen::Isometry3d world_from_head(const MotionSpec& motion, double t_s) {
+  const HeadPose p = head_pose(motion, t_s);
+  Eigen::Isometry3d x = Eigen::Isometry3d::Identity();
+  x.linear() = p.rotation, x.translation() = p.translation;
+  return x;
+}
+
 }  // namespace hairlod

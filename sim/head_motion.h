@@ -35,6 +35,8 @@ Eigen::Matrix3d rotation_from_euler_deg(const Eigen::Vector3d& xyz_deg);
 //   keyframes  rotation slerped between keyframe quaternions (the shorter
 //          arc), translation linear; held before the first and after the last.
 HeadPose head_pose(const MotionSpec& motion, double t_s);
+// The same pose as the integrators take it (head -> world).
+Eigen::Isometry3d world_from_head(const MotionSpec& motion, double t_s);
 
 // The velocity at t_s by central differences over [t - h, t + h]: the
 // pivot's displacement / 2h and the rotation vector of R(t+h) R(t-h)^T / 2h.

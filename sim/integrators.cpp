@@ -19,6 +19,14 @@ void pin_roots(HairState& s, const StepInputs& in) {
   }
 }
 
+// The paper's scalp response (velocity zeroed, its forces added to f), for
+// every integrator, before it moves the masses.
+int paper_contact(HairState& s, const StepInputs& in, std::vector<Vec3>& f) {
+  if (!in.scalp || in.response != ContactResponse::paper) return 0;
+  return paper_scalp_response(s, *in.physics, *in.scalp, in.pose0, f);
+}
+
+// The projection response, after the masses moved from x_prev.
 int respond(HairState& s, const StepInputs& in, const std::vector<Vec3>& x_prev) {
   if (!in.scalp || in.response != ContactResponse::projection) return 0;
   return project_out_of_scalp(s, x_prev, *in.physics, *in.scalp, in.pose0, in.pose1);
@@ -28,8 +36,7 @@ StepStats paper_step(HairState& s, const StepInputs& in, StepScratch& w) {
   StepStats st;
   const HairPhysics& p = *in.physics;
   total_forces(s, p, w.f);
-  if (in.scalp && in.response == ContactResponse::paper)
-    st.scalp_contacts = paper_scalp_response(s, p, *in.scalp, in.pose0, w.f);
+  st.scalp_contacts = paper_contact(s, in, w.f);
   w.x_prev = s.x;
   for (size_t i = 0; i < s.x.size(); ++i) {
     if (s.is_root(i)) continue;
@@ -45,6 +52,7 @@ StepStats verlet_step(HairState& s, const StepInputs& in, StepScratch& w) {
   StepStats st;
   const HairPhysics& p = *in.physics;
   total_forces(s, p, w.f);
+  st.scalp_contacts = paper_contact(s, in, w.f);
   w.x_prev = s.x;
   w.a_prev.resize(s.x.size());
   for (size_t i = 0; i < s.x.size(); ++i) {
@@ -60,7 +68,7 @@ StepStats verlet_step(HairState& s, const StepInputs& in, StepScratch& w) {
   total_forces(s, p, w.f);
   for (size_t i = 0; i < s.x.size(); ++i)
     if (!s.is_root(i)) s.v[i] = v_now[i] + 0.5 * in.dt * (w.a_prev[i] + w.f[i] / s.mass_kg);
-  st.scalp_contacts = respond(s, in, w.x_prev);
+  st.scalp_contacts += respond(s, in, w.x_prev);
   return st;
 }
 
@@ -83,6 +91,7 @@ StepStats implicit_euler_step(HairState& s, const StepInputs& in, StepScratch& w
   // Forces at the start of the step; the roots' motion enters through the
   // dt^2 K v term with their new velocities (pinning first counted it twice).
   total_forces(s, p, w.f);
+  st.scalp_contacts = paper_contact(s, in, w.f);
   pin_roots(s, in);
   std::vector<Eigen::Triplet<double>> t;
   Eigen::SparseMatrix<double> A(dofs, dofs);
@@ -125,7 +134,7 @@ StepStats implicit_euler_step(HairState& s, const StepInputs& in, StepScratch& w
       s.x[base + m] += dt * s.v[base + m];
     }
   }
-  st.scalp_contacts = respond(s, in, w.x_prev);
+  st.scalp_contacts += respond(s, in, w.x_prev);
   return st;
 }
 
@@ -143,6 +152,7 @@ StepStats xpbd_step(HairState& s, const StepInputs& in, StepScratch& w) {
   const HairPhysics& p = *in.physics;
   const double dt = in.dt, inv_m = 1 / s.mass_kg, alpha = 1 / (p.stiffness_n_per_m * dt * dt);
   external_forces(s, p, w.f);
+  st.scalp_contacts = paper_contact(s, in, w.f);
   w.x_prev = s.x;
   for (size_t i = 0; i < s.x.size(); ++i)
     if (!s.is_root(i)) s.v[i] += dt * inv_m * w.f[i], s.x[i] += dt * s.v[i];
@@ -166,7 +176,7 @@ StepStats xpbd_step(HairState& s, const StepInputs& in, StepScratch& w) {
   }
   for (size_t i = 0; i < s.x.size(); ++i)
     if (!s.is_root(i)) s.v[i] = (s.x[i] - w.x_prev[i]) / dt;
-  st.scalp_contacts = respond(s, in, w.x_prev);
+  st.scalp_contacts += respond(s, in, w.x_prev);
   return st;
 }
 
@@ -176,8 +186,9 @@ StepStats ftl_step(HairState& s, const StepInputs& in, StepScratch& w) {
   const double dt = in.dt;
   std::vector<Vec3>& ext = w.f;
   external_forces(s, p, ext);
+  st.scalp_contacts = paper_contact(s, in, ext);
   w.x_prev = s.x;
-  std::vector<Vec3>& predicted = w.a_prev;
+  std::vector<Vec3>& predicted = w.predicted;
   predicted.resize(s.x.size());
   for (size_t i = 0; i < s.x.size(); ++i) predicted[i] = s.x[i] + dt * s.v[i] + dt * dt / s.mass_kg * ext[i];
   pin_roots(s, in);

@@ -1,10 +1,10 @@
 #pragma once
 // One time step of the hair, behind one interface. Every integrator pins the
 // roots to the head (x_root = pose1 * root_head, v_root its velocity over
-// the step), moves the other masses, then applies the scalp contact
-// response chosen for it.
-//   paper           the paper's: v += a dt, x += v dt (semi-implicit Euler),
-//                   with the paper's scalp response before it
+// the step), moves the other masses, and applies the scalp contact response
+// chosen (StepInputs::response): the paper's before it moves the masses,
+// the projection after (follow-the-leader: inside its sweep).
+//   paper           the paper's: v += a dt, x += v dt (semi-implicit Euler)
 //   verlet          velocity Verlet: x += v dt + a dt^2 / 2, v += (a + a') dt / 2
 //   implicit_euler  linearly implicit (backward) Euler, one Newton step per
 //                   strand: (M - dt C - dt^2 K) dv = dt (f + dt K v), K the
@@ -44,9 +44,10 @@ struct StepStats {
   int scalp_contacts = 0;
 };
 
-// Reused buffers (no allocation per step once sized).
+// Reused buffers (no allocation per step once sized; implicit Euler still
+// builds its sparse matrices each step).
 struct StepScratch {
-  std::vector<Eigen::Vector3d> f, x_prev, a_prev, v_now;
+  std::vector<Eigen::Vector3d> f, x_prev, a_prev, v_now, predicted;
   std::vector<double> lambda;  // xpbd: per segment
 };
 

@@ -17,12 +17,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-Eigen::Isometry3d isometry(const HeadPose& p) {
-  Eigen::Isometry3d x = Eigen::Isometry3d::Identity();
-  x.linear() = p.rotation, x.translation() = p.translation;
-  return x;
-}
-
 std::optional<BroadPhase> broad_phase(HairCollision h) {
   switch (h) {
     case HairCollision::none: return std::nullopt;
@@ -33,8 +27,7 @@ std::optional<BroadPhase> broad_phase(HairCollision h) {
   return std::nullopt;
 }
 
-}  // namespace
-
+// Physics of a scene (forces, hair) as the integrators take it.
 HairPhysics physics_of(const Scene& sc) {
   HairPhysics p;
   p.gravity_mps2 = sc.forces.gravity_mps2;
@@ -49,6 +42,8 @@ HairPhysics physics_of(const Scene& sc) {
   p.coulomb_mu = sc.forces.coulomb_mu;
   return p;
 }
+
+}  // namespace
 
 RunResult run_scene(const Scene& sc, const std::function<void(int, int)>& progress) {
   RunResult out;
@@ -72,7 +67,7 @@ RunResult run_scene(const Scene& sc, const std::function<void(int, int)>& progre
 
   // Settle on the still head at its starting pose.
   t0 = Clock::now();
-  const Eigen::Isometry3d start = isometry(head_pose(sc.motion, 0));
+  const Eigen::Isometry3d start = world_from_head(sc.motion, 0);
   for (auto& x : s.x) x = start * x;
   {
     const ScalpContact settle_scalp(surface,
@@ -110,17 +105,12 @@ RunResult run_scene(const Scene& sc, const std::function<void(int, int)>& progre
     const auto frame_start = Clock::now();
     int contacts = 0, pairs = 0;
     for (int k = 0; k < sc.time.substeps; ++k) {
-      in.pose0 = isometry(head_pose(sc.motion, t));
-      in.pose1 = isometry(head_pose(sc.motion, t + in.dt));
+      in.pose0 = world_from_head(sc.motion, t);
+      in.pose1 = world_from_head(sc.motion, t + in.dt);
       // Hair-hair first, so the step's own constraints (follow-the-leader's
       // lengths) have the last word, as the paper's response changes the net
       // force before it integrates.
-      if (hair) {
-        const auto found = hair_pairs(s, sc.collision.hair_tolerance_m, *hair);
-        pairs += int(found.size());
-        if (sc.forces.contact == ContactResponse::paper) paper_hair_response(s, physics, found, in.dt);
-        else project_hair_pairs(s, found, sc.collision.hair_tolerance_m, in.scalp, &physics, in.pose0);
-      }
+      if (hair) pairs += resolve_hair_contacts(s, in, *hair, sc.collision.hair_tolerance_m);
       contacts += step(sc.integrator, s, in, w).scalp_contacts;
       t += in.dt;
     }
@@ -128,7 +118,7 @@ RunResult run_scene(const Scene& sc, const std::function<void(int, int)>& progre
     out.max_stretch = std::max(out.max_stretch, max_stretch(s));
     for (const auto& x : s.x) out.finite = out.finite && x.allFinite();
     if (frame % sc.outputs.frames_every == 0 || renders.count(frame))
-      keep(frame, t, isometry(head_pose(sc.motion, t)), contacts, pairs);
+      keep(frame, t, world_from_head(sc.motion, t), contacts, pairs);
     if (progress) progress(frame, frames);
   }
   out.timings.simulate_s = since(t0);

@@ -38,7 +38,4 @@ struct RunResult {
 // progress(frame, frames) after every frame.
 RunResult run_scene(const Scene& scene, const std::function<void(int, int)>& progress);
 
-// Physics of a scene (forces, hair) as the integrators take it.
-HairPhysics physics_of(const Scene& scene);
-
 }  // namespace hairlod

@@ -1,7 +1,5 @@
 #include "sim/scalp_contact.h"
 
-#include <variant>
-
 #include "collision/sdf_grid.h"
 #include "collision/swept_point_scalp.h"
 
@@ -74,7 +72,7 @@ bool ScalpContact::reached(const StepPoses& poses, const Eigen::Vector3d& x0, co
 int paper_scalp_response(HairState& s, const HairPhysics& p, const ScalpContact& scalp,
                          const Eigen::Isometry3d& pose, std::vector<Eigen::Vector3d>& f) {
   if (scalp.method() == ScalpMethod::none) return 0;
-  const double c = p.scalp_friction_n_s_per_m + p.scalp_absorption_n_s_per_m - p.scalp_repulsion_n_s_per_m;
+  const double c = paper_response_coefficient(p);
   int contacts = 0;
   const Eigen::Isometry3d head_from_world = pose.inverse();
   for (size_t i = 0; i < s.x.size(); ++i) {
