@@ -3,7 +3,7 @@
 // zero-length segment is a point. Header-only, the narrow phase of the
 // swept collider (swept_point_scalp.h). Formulation by signed volumes
 // (orientation tests) rather than Moller-Trumbore's divisions:
-//   plane sides   sp = n . p - c0, sq = n . q - c0   (the triangle's planes,
+//   plane sides   sp = n . p - c0, sq = n . q - c0   (plane_side,
 //                 triangle_planes.h); same strict sign -> no contact
 //   edge sides    e_uv = d . ((u - p) x (v - p)),  d = q - p  (Plucker-style
 //                 side of the line pq relative to edge uv)
@@ -78,17 +78,21 @@ inline double coplanar_contact(const Eigen::Vector3d& p, const Eigen::Vector3d& 
 }  // namespace detail
 
 // First contact parameter t in [0, 1] (contact at p + t (q - p)), or -1 for
-// none. planes = triangle_planes(a, b, c); the triangle must have nonzero area.
-inline double segment_triangle_contact(const Eigen::Vector3d& p, const Eigen::Vector3d& q, const Eigen::Vector3d& a,
-                                       const Eigen::Vector3d& b, const Eigen::Vector3d& c,
-                                       const TrianglePlanes& planes) {
-  const double sp = planes.n.dot(p) - planes.c, sq = planes.n.dot(q) - planes.c;
+// none, given the plane sides sp = plane_side(planes, p), sq = plane_side(planes, q).
+inline double segment_triangle_contact(const Eigen::Vector3d& p, const Eigen::Vector3d& q, const TrianglePlanes& planes,
+                                       double sp, double sq) {
   if ((sp > 0 && sq > 0) || (sp < 0 && sq < 0)) return -1;
+  const Eigen::Vector3d &a = planes.v[0], &b = planes.v[1], &c = planes.v[2];
   if (sp == 0 && sq == 0) return detail::coplanar_contact(p, q, a, b, c, planes.n);
   const Eigen::Vector3d d = q - p, A = a - p, B = b - p, C = c - p;
   const double eab = d.dot(A.cross(B)), ebc = d.dot(B.cross(C)), eca = d.dot(C.cross(A));
   if (!((eab >= 0 && ebc >= 0 && eca >= 0) || (eab <= 0 && ebc <= 0 && eca <= 0))) return -1;
   return std::clamp(sp / (sp - sq), 0.0, 1.0);  // sp != sq: not both zero, not of one strict sign
+}
+
+// The same for planes = triangle_planes(a, b, c) (nonzero area).
+inline double segment_triangle_contact(const Eigen::Vector3d& p, const Eigen::Vector3d& q, const TrianglePlanes& planes) {
+  return segment_triangle_contact(p, q, planes, plane_side(planes, p), plane_side(planes, q));
 }
 
 }  // namespace hairlod

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "collision/box_tree.h"
+#include "collision/face_grid.h"
 #include "collision/segment_triangle.h"
 #include "collision/triangle_planes.h"
 
@@ -36,88 +37,147 @@ double enter_box(const Eigen::AlignedBox3d& box, const Eigen::Vector3d& p, const
 
 struct SweptPointScalpCollider::Impl {
   ShellParams shell;
-  std::vector<Eigen::Vector3d> a, b, c;  // corners
-  std::vector<TrianglePlanes> planes;    // plane sides and the shell test, as point_scalp.cpp
-  BoxTree tree;                          // over the faces' shells
+  SweptBroadPhase broad = SweptBroadPhase::face_grid;
+  std::vector<TrianglePlanes> planes;       // corners, plane sides and the shell test, as point_scalp.cpp
+  std::vector<Eigen::AlignedBox3d> boxes;   // each face with its shell, a few ulps wider
+  BoxTree tree;                             // over the boxes (box_tree)
+  FaceGrid grid;                            // of the boxes (face_grid)
 };
 
-SweptPointScalpCollider::SweptPointScalpCollider(const TriMesh& scalp, const ShellParams& shell)
+SweptPointScalpCollider::SweptPointScalpCollider(const TriMesh& scalp, const ShellParams& shell, SweptBroadPhase broad)
     : impl_(std::make_unique<Impl>()) {
   Impl& im = *impl_;
-  im.shell = shell;
-  std::vector<Eigen::AlignedBox3d> boxes;
+  im.shell = shell, im.broad = broad;
   std::vector<Eigen::Vector3d> centres;
+  std::vector<double> extents;
   for (const auto& f : scalp.faces) {
     const Eigen::Vector3d &a = scalp.vertices[f[0]], &b = scalp.vertices[f[1]], &c = scalp.vertices[f[2]];
-    im.a.push_back(a), im.b.push_back(b), im.c.push_back(c);
     im.planes.push_back(triangle_planes(a, b, c));
-    // The box holds the triangle (for crossings) and its shell (for the test at p1).
+    // The box holds the triangle (for crossings) and its shell (for the test
+    // at p1), widened by a few ulps of its coordinates so that nothing the
+    // rounded tests accept lies outside it.
     Eigen::AlignedBox3d box;
     for (const Eigen::Vector3d* v : {&a, &b, &c}) {
       box.extend(*v);
       box.extend(*v - shell.thickness_m * im.planes.back().n);
       box.extend(*v + shell.tolerance_m * im.planes.back().n);
     }
-    boxes.push_back(box);
+    const double ulps = 1e-12 * std::max(1.0, std::max(box.min().cwiseAbs().maxCoeff(), box.max().cwiseAbs().maxCoeff()));
+    box.min().array() -= ulps, box.max().array() += ulps;
+    im.boxes.push_back(box);
     centres.push_back((a + b + c) / 3.0);
+    extents.push_back(box.sizes().maxCoeff());
   }
-  im.tree = build_box_tree(boxes, centres, 4);
+  if (broad == SweptBroadPhase::box_tree) {
+    im.tree = build_box_tree(im.boxes, centres, 4);
+  } else if (!extents.empty()) {
+    // Cells of half the median face's extent: a face spans a few cells and a
+    // cell holds a few faces.
+    std::nth_element(extents.begin(), extents.begin() + extents.size() / 2, extents.end());
+    im.grid = build_face_grid(im.boxes, std::max(0.5 * extents[extents.size() / 2], 1e-9));
+  }
 }
 
 SweptPointScalpCollider::~SweptPointScalpCollider() = default;
 SweptPointScalpCollider::SweptPointScalpCollider(SweptPointScalpCollider&&) noexcept = default;
 
+namespace {
+
+// The best answer so far over the faces offered: the earliest crossing (ties:
+// the lower face), else the shell holding p1 with the nearest plane (ties:
+// the lower face). Offering a face twice changes nothing.
+struct Best {
+  Eigen::Vector3d p0, p1;
+  double slack;  // edge_slack(p1)
+  const ShellParams& shell;
+  double t = kNone;
+  int face = -1;
+  int shell_face = -1;
+  double shell_s = 0;
+
+  Best(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const ShellParams& sh)
+      : p0(a), p1(b), slack(edge_slack(b)), shell(sh) {}
+
+  void offer(const TrianglePlanes& pl, int f) {
+    const double sp = plane_side(pl, p0), sq = plane_side(pl, p1);
+    const double c = segment_triangle_contact(p0, p1, pl, sp, sq);
+    if (c >= 0 && (c < t || (c == t && f < face))) t = c, face = f;
+    if (face < 0 && in_triangle_shell(pl, p1, sq, slack, shell)) {
+      const bool better =
+          shell_face < 0 || std::abs(sq) < std::abs(shell_s) || (std::abs(sq) == std::abs(shell_s) && f < shell_face);
+      if (better) shell_face = f, shell_s = sq;
+    }
+  }
+};
+
+bool overlap(const Eigen::AlignedBox3d& a, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+  return (a.min().array() <= hi.array()).all() && (lo.array() <= a.max().array()).all();
+}
+
 // Depth-first, nearer child first, pruned by the earliest crossing so far.
 // Shell hits at p1 count only when the path crosses nothing; until a crossing
 // is found nothing is pruned, so every face whose shell may hold p1 is seen.
-SweptHit SweptPointScalpCollider::query(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1) const {
-  const Impl& im = *impl_;
-  SweptHit out;
-  if (im.tree.nodes.empty()) return out;
-  const Eigen::Vector3d d = p1 - p0;
-  const Eigen::Vector3d inv = d.cwiseInverse();
-  double best_t = kNone;  // earliest crossing
-  int best_face = -1;
-  int shell_face = -1;  // nearest plane among the shells holding p1 (ties: lower face), as point_scalp.cpp
-  double shell_s = 0;
+void tree_search(const BoxTree& tree, const std::vector<TrianglePlanes>& planes, Best& best) {
+  if (tree.nodes.empty()) return;
+  const Eigen::Vector3d &p0 = best.p0, inv = (best.p1 - best.p0).cwiseInverse();
   struct Entry {
     int node;
     double t;  // where the segment enters the node's box
   };
   std::array<Entry, BoxTree::kMaxDepth> stack;
   int top = 0;
-  const double t_root = enter_box(im.tree.nodes[0].box, p0, inv, 1);
+  const double t_root = enter_box(tree.nodes[0].box, p0, inv, 1);
   if (t_root != kNone) stack[top++] = {0, t_root};
   while (top > 0) {
     const Entry e = stack[--top];
-    if (e.t > best_t + 1e-12 * best_t) continue;  // entered after the earliest crossing (slack as enter_box)
-    const BoxTree::Node& node = im.tree.nodes[e.node];
+    if (e.t > best.t + 1e-12 * best.t) continue;  // entered after the earliest crossing (slack as enter_box)
+    const BoxTree::Node& node = tree.nodes[size_t(e.node)];
     if (node.left < 0) {
       for (int i = node.first; i < node.first + node.count; ++i) {
-        const int f = im.tree.order[i];
-        const double t = segment_triangle_contact(p0, p1, im.a[f], im.b[f], im.c[f], im.planes[f]);
-        if (t >= 0 && (t < best_t || (t == best_t && f < best_face))) best_t = t, best_face = f;
-        double s = 0;
-        if (best_face < 0 && in_triangle_shell(im.planes[f], p1, im.shell, s)) {
-          const bool better =
-              shell_face < 0 || std::abs(s) < std::abs(shell_s) || (std::abs(s) == std::abs(shell_s) && f < shell_face);
-          if (better) shell_face = f, shell_s = s;
-        }
+        const int f = tree.order[size_t(i)];
+        best.offer(planes[size_t(f)], f);
       }
       continue;
     }
     // Push the later-entered child first so the earlier one is searched first.
-    const double limit = std::min(1.0, best_t);
-    Entry l{node.left, enter_box(im.tree.nodes[node.left].box, p0, inv, limit)};
-    Entry r{node.right, enter_box(im.tree.nodes[node.right].box, p0, inv, limit)};
+    const double limit = std::min(1.0, best.t);
+    Entry l{node.left, enter_box(tree.nodes[size_t(node.left)].box, p0, inv, limit)};
+    Entry r{node.right, enter_box(tree.nodes[size_t(node.right)].box, p0, inv, limit)};
     if (r.t < l.t) std::swap(l, r);
     if (r.t != kNone) stack[top++] = r;
     if (l.t != kNone) stack[top++] = l;
   }
-  if (best_face >= 0) {
-    out = {true, best_face, best_t, p0 + best_t * d, im.planes[best_face].n};
-  } else if (shell_face >= 0) {
-    out = {true, shell_face, 1.0, p1 - shell_s * im.planes[shell_face].n, im.planes[shell_face].n};
+}
+
+}  // namespace
+
+SweptHit SweptPointScalpCollider::query(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1) const {
+  const Impl& im = *impl_;
+  Best best(p0, p1, im.shell);
+  if (im.broad == SweptBroadPhase::box_tree) {
+    tree_search(im.tree, im.planes, best);
+  } else {
+    // Every face whose box overlaps the segment's box, cell by cell.
+    const Eigen::Vector3d lo = p0.cwiseMin(p1), hi = p0.cwiseMax(p1);
+    Eigen::Vector3i c0, c1;
+    if (im.grid.cells_of(Eigen::AlignedBox3d(lo, hi), c0, c1))
+      for (int k = c0.z(); k <= c1.z(); ++k)
+        for (int j = c0.y(); j <= c1.y(); ++j)
+          for (int i = c0.x(); i <= c1.x(); ++i) {
+            const int c = im.grid.cell(i, j, k);
+            for (int e = im.grid.first[size_t(c)]; e < im.grid.first[size_t(c) + 1]; ++e) {
+              const int f = im.grid.faces[size_t(e)];
+              if (overlap(im.boxes[size_t(f)], lo, hi)) best.offer(im.planes[size_t(f)], f);
+            }
+          }
+  }
+  SweptHit out;
+  if (best.face >= 0) {
+    const Eigen::Vector3d n = im.planes[size_t(best.face)].n;
+    out = {true, best.face, best.t, p0 + best.t * (p1 - p0), n};
+  } else if (best.shell_face >= 0) {
+    const Eigen::Vector3d n = im.planes[size_t(best.shell_face)].n;
+    out = {true, best.shell_face, 1.0, p1 - best.shell_s * n, n};
   }
   return out;
 }

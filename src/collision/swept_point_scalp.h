@@ -1,7 +1,7 @@
 #pragma once
 // Continuous (swept) mass against scalp triangles: the path from the previous
-// position p0 to the new one p1 is tested against every triangle the BVH
-// offers, so a fast mass cannot step through the thin scalp between frames.
+// position p0 to the new one p1 is tested against every triangle the broad
+// phase offers, so a fast mass cannot step through the thin scalp between frames.
 // A path hits when it crosses or touches a triangle, or when its end lies in
 // a triangle's shell (point_scalp.h), so it never answers less than the
 // discrete test at p1. The first contact along the path is reported (ties:
@@ -9,9 +9,8 @@
 // and the face PointScalpCollider would name (same arithmetic,
 // triangle_planes.h). Narrow phase: segment_triangle.h (orientation tests,
 // watertight across shared edges; its rounding band against exact CGAL is
-// measured in tests/src/collision/test_swept_point_scalp.cpp). Broad phase:
-// a box tree over the faces' shells (box_tree.h), searched depth first,
-// earlier boxes first, pruned by the earliest crossing; no allocation.
+// measured in tests/src/collision/test_swept_point_scalp.cpp). No allocation
+// per query.
 #include <memory>
 
 #include "collision/point_scalp.h"
@@ -26,9 +25,17 @@ struct SweptHit {
   Eigen::Vector3d normal = Eigen::Vector3d::Zero();  // the face's outward unit normal
 };
 
+// Two broad phases over the faces' shells, one answer:
+//   face_grid  a uniform grid of face lists (face_grid.h): the segment's box
+//              meets a few cells; the default
+//   box_tree   a box tree (box_tree.h), searched depth first, earlier boxes
+//              first, pruned by the earliest crossing
+enum class SweptBroadPhase { face_grid, box_tree };
+
 class SweptPointScalpCollider {
  public:
-  SweptPointScalpCollider(const TriMesh& scalp, const ShellParams& shell);
+  SweptPointScalpCollider(const TriMesh& scalp, const ShellParams& shell,
+                          SweptBroadPhase broad = SweptBroadPhase::face_grid);
   ~SweptPointScalpCollider();
   SweptPointScalpCollider(SweptPointScalpCollider&&) noexcept;
   SweptHit query(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1) const;

@@ -42,20 +42,34 @@ inline TrianglePlanes triangle_planes(const Eigen::Vector3d& a, const Eigen::Vec
   return t;
 }
 
-// Step (2): inside the three inward edge planes, up to the slack.
-inline bool inside_edge_planes(const TrianglePlanes& t, const Eigen::Vector3d& p) {
-  const double scale = -kEdgeSlack * std::max(1.0, p.cwiseAbs().maxCoeff());
+// The slack for queries at p.
+inline double edge_slack(const Eigen::Vector3d& p) { return kEdgeSlack * std::max(1.0, p.cwiseAbs().maxCoeff()); }
+
+// The signed plane distance s = n . p - c.
+inline double plane_side(const TrianglePlanes& t, const Eigen::Vector3d& p) { return t.n.dot(p) - t.c; }
+
+// Step (2): inside the three inward edge planes, up to slack = edge_slack(p).
+inline bool inside_edge_planes(const TrianglePlanes& t, const Eigen::Vector3d& p, double slack) {
   for (int k = 0; k < 3; ++k)
-    if (t.m[k].dot(p - t.v[k]) < scale * t.m_norm[k]) return false;
+    if (t.m[k].dot(p - t.v[k]) < -slack * t.m_norm[k]) return false;
   return true;
+}
+inline bool inside_edge_planes(const TrianglePlanes& t, const Eigen::Vector3d& p) {
+  return inside_edge_planes(t, p, edge_slack(p));
+}
+
+// Whether p, at plane side s = plane_side(t, p), is in the triangle's shell;
+// slack = edge_slack(p).
+inline bool in_triangle_shell(const TrianglePlanes& t, const Eigen::Vector3d& p, double s, double slack,
+                              const ShellParams& shell) {
+  if (s < -shell.thickness_m - slack || s > shell.tolerance_m + slack) return false;
+  return inside_edge_planes(t, p, slack);
 }
 
 // Whether p is in the triangle's shell; s receives the signed plane distance.
 inline bool in_triangle_shell(const TrianglePlanes& t, const Eigen::Vector3d& p, const ShellParams& shell, double& s) {
-  s = t.n.dot(p) - t.c;
-  const double slack = kEdgeSlack * std::max(1.0, p.cwiseAbs().maxCoeff());
-  if (s < -shell.thickness_m - slack || s > shell.tolerance_m + slack) return false;
-  return inside_edge_planes(t, p);
+  s = plane_side(t, p);
+  return in_triangle_shell(t, p, s, edge_slack(p), shell);
 }
 
 }  // namespace hairlod

@@ -170,7 +170,7 @@ Agreement compare_on_all_faces(const TriMesh& m, const std::vector<Segment3>& se
   for (const Segment3& s : segs)
     for (int f = 0; f < static_cast<int>(m.faces.size()); ++f) {
       const Tri t = tri(m, f);
-      const bool mine = segment_triangle_contact(s.a, s.b, t.a, t.b, t.c, planes[f]) >= 0, exact = exact_contact(s, t);
+      const bool mine = segment_triangle_contact(s.a, s.b, planes[f]) >= 0, exact = exact_contact(s, t);
       ++a.pairs;
       a.exact_hits += exact;
       if (mine == exact) continue;
@@ -254,10 +254,16 @@ TEST(SweptPointScalp, PredicateIsExactOnRepresentableCoplanarAndVertexCases) {
   EXPECT_GT(a.exact_hits, 1000);
 }
 
-TEST(SweptPointScalp, ColliderFindsTheEarliestContactAndNeverLessThanTheDiscreteTest) {
+class SweptBroadPhases : public ::testing::TestWithParam<SweptBroadPhase> {};
+INSTANTIATE_TEST_SUITE_P(Both, SweptBroadPhases, ::testing::Values(SweptBroadPhase::face_grid, SweptBroadPhase::box_tree),
+                         [](const auto& p) {
+                           return std::string(p.param == SweptBroadPhase::face_grid ? "face_grid" : "box_tree");
+                         });
+
+TEST_P(SweptBroadPhases, ColliderFindsTheEarliestContactAndNeverLessThanTheDiscreteTest) {
   const TriMesh& scalp = test::remeshed_synthetic_scalp();
   const ShellParams shell;
-  const SweptPointScalpCollider swept(scalp, shell);
+  const SweptPointScalpCollider swept(scalp, shell, GetParam());
   const PointScalpCollider discrete(scalp, shell, PointScalpMethod::bvh);
   const std::vector<TrianglePlanes> planes = planes_of(scalp);
   long long queries = 0, hits = 0, shell_only = 0, disagreements = 0, in_band = 0;
@@ -271,8 +277,7 @@ TEST(SweptPointScalp, ColliderFindsTheEarliestContactAndNeverLessThanTheDiscrete
       double t_first = 2;
       int f_first = -1;
       for (int f = 0; f < static_cast<int>(scalp.faces.size()); ++f) {
-        const Tri t = tri(scalp, f);
-        const double c = segment_triangle_contact(s.a, s.b, t.a, t.b, t.c, planes[f]);
+        const double c = segment_triangle_contact(s.a, s.b, planes[f]);
         if (c >= 0 && c < t_first) t_first = c, f_first = f;
       }
       if (f_first >= 0) {
@@ -321,6 +326,55 @@ TEST(SweptPointScalp, ColliderFindsTheEarliestContactAndNeverLessThanTheDiscrete
       "disagreements, %lld in the band\n",
       queries, hits, shell_only, disagreements, in_band);
   EXPECT_GT(shell_only, 0);
+}
+
+// The two broad phases offer different faces in a different order; the
+// answer (hit, face, t, point) must not depend on it. Hair resting on the
+// scalp is the case the grid is for: short segments 0-1 mm above a face,
+// nearly parallel to it, as a parent-to-child segment of a draped strand;
+// also every kind above, and all of it 10 km from the origin.
+TEST(SweptPointScalp, FaceGridAndBoxTreeGiveTheSameAnswer) {
+  const TriMesh& base = test::remeshed_synthetic_scalp();
+  const ShellParams shell;
+  long long queries = 0, hits = 0;
+  for (const double shift : {0.0, 1e4}) {
+    TriMesh scalp = base;
+    for (auto& v : scalp.vertices) v.array() += shift;
+    const SweptPointScalpCollider grid(scalp, shell, SweptBroadPhase::face_grid);
+    const SweptPointScalpCollider tree(scalp, shell, SweptBroadPhase::box_tree);
+    std::vector<Segment3> all;
+    unsigned seed = 90;
+    for (const std::string kind :
+         {"near_scalp", "in_face_plane", "through_vertex", "through_edge", "ending_on_face", "zero_length"}) {
+      const std::vector<Segment3> more = segments(scalp, kind, 500, seed++);
+      all.insert(all.end(), more.begin(), more.end());
+    }
+    std::mt19937 rng(seed);
+    std::uniform_int_distribution<int> face(0, static_cast<int>(scalp.faces.size()) - 1);
+    std::uniform_real_distribution<double> u(0, 1), height(0, 0.001), tilt(-0.2, 0.2);
+    for (int i = 0; i < 3000; ++i) {  // resting: 3 mm segments 0-1 mm above a face
+      const Tri t = tri(scalp, face(rng));
+      double x = u(rng), y = u(rng);
+      if (x + y > 1) x = 1 - x, y = 1 - y;
+      const Eigen::Vector3d n = normal_of(t), along = (t.b - t.a).normalized();
+      const Eigen::Vector3d a = t.a + x * (t.b - t.a) + y * (t.c - t.a) + height(rng) * n;
+      const double angle = 6.2832 * u(rng);
+      const Eigen::Vector3d dir = (std::cos(angle) * along + std::sin(angle) * n.cross(along) + tilt(rng) * n).normalized();
+      all.push_back({a, a + 0.003 * dir});
+    }
+    for (const Segment3& s : all) {
+      const SweptHit g = grid.query(s.a, s.b), b = tree.query(s.a, s.b);
+      ++queries;
+      hits += g.hit;
+      ASSERT_EQ(g.hit, b.hit) << s.a.transpose() << " -> " << s.b.transpose();
+      ASSERT_EQ(g.face, b.face);
+      ASSERT_EQ(g.t, b.t);
+      ASSERT_EQ(g.point, b.point);
+    }
+  }
+  std::printf("face grid and box tree: %lld queries, %lld hits, identical\n", queries, hits);
+  EXPECT_GT(hits, queries / 10);
+  EXPECT_LT(hits, queries);
 }
 
 TEST(SweptPointScalp, ContinuousNeverTunnelsWhereTheDiscreteTestDoes) {
