@@ -16,7 +16,7 @@ add_library(hairlod_sim STATIC
   table1_command.cpp
 )
 target_include_directories(hairlod_sim PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(hairlod_sim PUBLIC hairlod_core hairlod_render CLI11::CLI11 nlohmann_json::nlohmann_json PRIVATE hairlod_warnings)
+target_link_libraries(hairlod_sim PUBLIC hairlod_core hairlod_render CLI11::CLI11 nlohmann_json::nlohmann_json PRIVATE hairlod_warnings OpenMP::OpenMP_CXX)
 
 add_executable(hairsim main.cpp)
 target_link_libraries(hairsim PRIVATE hairlod_sim CLI11::CLI11 hairlod_warnings)

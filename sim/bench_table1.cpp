@@ -4,6 +4,9 @@
 #include <chrono>
 #include <cmath>
 
+#include "core/error.h"
+#include "core/machine.h"
+
 #include "sim/hair_contact.h"
 #include "sim/head_motion.h"
 #include "sim/integrators.h"
@@ -55,37 +58,62 @@ Table1Row run_row(const Package& pkg, const Table1Params& prm, int workload, int
   in.response = paper ? ContactResponse::paper : ContactResponse::projection;
   const int substeps = paper ? paper_substeps(prm, s) : prm.fast_substeps;
   in.dt = prm.frame_s / substeps;
-  StepScratch scratch;
   const MotionSpec motion = gentle_shake();
   Table1Row row{workloads[workload], kinds[collisions], paper ? "paper" : "fast"};
   row.frames = paper ? prm.paper_frames : prm.frames;
   row.substeps = substeps;
   row.skeletons = s.strands();
+  row.threads = paper ? 1 : table1_threads(prm);
   const PaperFigure fig = paper_figure(workload, collisions);
   row.paper_reported_s = fig.seconds, row.paper_reported_more_than = fig.more_than;
 
-  std::vector<double> ms;
+  // One frame of `state` on `threads`; its wall time in ms.
   long long contacts = 0, pairs = 0;
-  double t = 0;
-  for (int frame = 0; frame < row.frames; ++frame) {
+  const auto frame = [&](HairState& state, StepScratch& scratch, int threads, double t, bool count) {
+    StepInputs fin = in;
+    fin.threads = threads;
+    long long c = 0, h = 0;
     const auto start = std::chrono::steady_clock::now();
-    if (hc && paper) pairs += resolve_hair_contacts(s, in, BroadPhase::exhaustive, prm.hair_tolerance_m);  // once a frame
+    if (hc && paper) h += resolve_hair_contacts(state, fin, BroadPhase::exhaustive, prm.hair_tolerance_m);  // once a frame
     for (int k = 0; k < substeps; ++k) {
-      in.pose0 = world_from_head(motion, t), in.pose1 = world_from_head(motion, t + in.dt);
-      if (hc && !paper) pairs += resolve_hair_contacts(s, in, BroadPhase::uniform_grid, prm.hair_tolerance_m);
-      contacts += step(paper ? Integrator::paper : Integrator::ftl, s, in, scratch).scalp_contacts;
-      t += in.dt;
+      fin.pose0 = world_from_head(motion, t), fin.pose1 = world_from_head(motion, t + fin.dt);
+      if (hc && !paper) h += resolve_hair_contacts(state, fin, BroadPhase::uniform_grid, prm.hair_tolerance_m);
+      c += step(paper ? Integrator::paper : Integrator::ftl, state, fin, scratch).scalp_contacts;
+      t += fin.dt;
     }
-    ms.push_back(1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    const double ms = 1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (count) contacts += c, pairs += h;
+    return ms;
+  };
+  // Ours on one thread and on row.threads, frame after frame in turn, so
+  // both meet the same machine; the two must give the same positions.
+  HairState one = s;
+  StepScratch scratch, scratch_one;
+  std::vector<double> ms, ms_one;
+  for (int f = 0; f < row.frames; ++f) {
+    const double t = f * prm.frame_s;
+    ms.push_back(frame(s, scratch, row.threads, t, true));
+    if (row.threads > 1) ms_one.push_back(frame(one, scratch_one, 1, t, false));
   }
-  std::nth_element(ms.begin(), ms.begin() + ms.size() / 2, ms.end());
-  row.ms_per_frame = ms[ms.size() / 2];
+  if (row.threads > 1 && one.x != s.x)
+    throw Error("bench table1: " + row.workload + " " + row.collisions + " on " + std::to_string(row.threads) +
+                " threads gave other positions than on one");
+  const auto median = [](std::vector<double> v) {
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    return v[v.size() / 2];
+  };
+  row.ms_per_frame = median(ms);
+  row.ms_per_frame_1_thread = row.threads > 1 ? median(ms_one) : row.ms_per_frame;
   row.scalp_contacts_per_frame = double(contacts) / row.frames;
   row.hair_pairs_per_frame = double(pairs) / row.frames;
   return row;
 }
 
 }  // namespace
+
+int table1_threads(const Table1Params& p) {
+  return p.threads > 0 ? p.threads : hardware_threads();
+}
 
 std::vector<Table1Row> run_table1(const Package& pkg, const Table1Params& prm, const Table1Progress& progress) {
   std::vector<Table1Row> rows;
@@ -95,8 +123,9 @@ std::vector<Table1Row> run_table1(const Package& pkg, const Table1Params& prm, c
         rows.push_back(run_row(pkg, prm, workload, collisions, paper));
         const Table1Row& r = rows.back();
         char line[160];
-        std::snprintf(line, sizeof line, "%-12s %-5s %-5s %9.3f ms/frame (%d skeletons, %d substeps)", r.workload.c_str(),
-                      r.collisions.c_str(), r.method.c_str(), r.ms_per_frame, r.skeletons, r.substeps);
+        std::snprintf(line, sizeof line, "%-12s %-5s %-5s %9.3f ms/frame on %d thread%s (1 thread: %.3f; %d skeletons, %d substeps)",
+                      r.workload.c_str(), r.collisions.c_str(), r.method.c_str(), r.ms_per_frame, r.threads,
+                      r.threads > 1 ? "s" : "", r.ms_per_frame_1_thread, r.skeletons, r.substeps);
         progress(line);
       }
   return rows;

@@ -32,6 +32,7 @@ struct Table1Params {
   // defaults); 0 picks the substeps for dt = 0.8 sqrt(m/k).
   int paper_substeps = 0;
   int fast_substeps = 1;
+  int threads = 0;              // ours: strands in parallel (0: every core); also timed on one thread
   GrowParams grow;              // strands and skeletons_per_root set per row
   HairPhysics physics;
   double hair_tolerance_m = 0.002;
@@ -42,12 +43,15 @@ struct Table1Row {
   std::string workload;    // "1 strand", "100 strands", "1 cluster", "100 clusters"
   std::string collisions;  // "none", "SC", "HC", "SC+HC"
   std::string method;      // "paper" or "fast"
-  double ms_per_frame = 0; // median over the measured frames
-  int frames = 0, substeps = 0, skeletons = 0;
+  double ms_per_frame = 0; // median over the measured frames, on `threads`
+  double ms_per_frame_1_thread = 0;  // the same run on one thread, frame for frame in turn with it
+  int frames = 0, substeps = 0, skeletons = 0, threads = 1;
   double scalp_contacts_per_frame = 0, hair_pairs_per_frame = 0;
   double paper_reported_s = -1;  // Table 1's figure, -1 for n/a
   bool paper_reported_more_than = false;  // the paper wrote "> x"
 };
+
+int table1_threads(const Table1Params& params);  // threads resolved
 
 using Table1Progress = std::function<void(const std::string&)>;
 std::vector<Table1Row> run_table1(const Package& package, const Table1Params& params, const Table1Progress& progress);

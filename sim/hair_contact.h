@@ -7,10 +7,10 @@
 //               collided mass"): velocity copied and zeroed, the force
 //               paper_response_coefficient * v_before applied for one step
 //   projection  the two masses pushed apart along their join to the
-//               tolerance distance (half each; a root does not move), each
-//               pushed back out of the scalp if the push went through it
-//               (head at pose0), and their relative velocity along the join
-//               removed if closing
+//               tolerance distance (half each; a root does not move), pair
+//               after pair, their relative velocity along the join removed
+//               if closing; then every moved mass whose whole move went
+//               through the scalp (head at pose0) is pushed back out
 #include "collision/hair_broad_phase.h"
 #include "sim/integrators.h"
 

@@ -180,44 +180,76 @@ StepStats xpbd_step(HairState& s, const StepInputs& in, StepScratch& w) {
   return st;
 }
 
-StepStats ftl_step(HairState& s, const StepInputs& in, StepScratch& w) {
-  StepStats st;
+// Follow-the-leader on strands [first, first + count): pin the roots,
+// predict, then from the roots place each mass at rest length from its
+// parent, with scalp contact inside the sweep; velocities last. Reads and
+// writes only these strands' masses, so blocks can run in parallel. The
+// strands of a block advance in lockstep, mass index by mass index: each
+// strand's sweep is one chain of dependent square roots and divisions, and
+// interleaving independent chains lets them overlap. Returns the scalp
+// contacts.
+int ftl_strands(HairState& s, const StepInputs& in, StepScratch& w, int first, int count,
+                const ScalpContact::StepPoses& poses, const ScalpContact::StepPoses& end_poses) {
   const HairPhysics& p = *in.physics;
   const double dt = in.dt;
-  std::vector<Vec3>& ext = w.f;
-  external_forces(s, p, ext);
-  st.scalp_contacts = paper_contact(s, in, ext);
-  w.x_prev = s.x;
-  std::vector<Vec3>& predicted = w.predicted;
-  predicted.resize(s.x.size());
-  for (size_t i = 0; i < s.x.size(); ++i) predicted[i] = s.x[i] + dt * s.v[i] + dt * dt / s.mass_kg * ext[i];
-  pin_roots(s, in);
   const size_t n = size_t(s.masses_per_strand);
-  // Scalp contact inside the sweep, on each predicted position before its
-  // length is restored, so the chain stays at rest length.
-  const bool collide = in.scalp && in.response == ContactResponse::projection;
-  const ScalpContact::StepPoses poses(in.pose0, in.pose1), end_poses(in.pose1, in.pose1);
-  for (size_t i = 0; i < s.x.size(); ++i) {
-    if (s.is_root(i)) {
-      predicted[i] = s.x[i];
-      continue;
-    }
-    if (collide && push_out_of_scalp(*in.scalp, poses, p, w.x_prev[i], predicted[i], nullptr)) ++st.scalp_contacts;
+  std::vector<Vec3>& predicted = w.predicted;
+  for (int k = first; k < first + count; ++k) {
+    const size_t base = size_t(k) * n;
+    for (size_t i = base; i < base + n; ++i) w.x_prev[i] = s.x[i];
+    for (size_t i = base + 1; i < base + n; ++i) predicted[i] = s.x[i] + dt * s.v[i] + dt * dt / s.mass_kg * w.f[i];
+    const Vec3 root = in.pose1 * s.root_head[size_t(k)];
+    s.v[base] = (root - s.x[base]) / dt;  // as pin_roots
+    s.x[base] = predicted[base] = root;
+  }
+  const auto restore = [&](size_t i) {  // at rest length from the parent, towards the prediction
     const Vec3 d = predicted[i] - s.x[i - 1];
     const double len = d.norm();
-    s.x[i] = len > 0 ? Vec3(s.x[i - 1] + s.rest_length_m * d / len) : Vec3(s.x[i - 1] + s.rest_length_m * Vec3(0, -1, 0));
-    // The length constraint can swing the mass through the surface: the
-    // segment from its parent is checked too (at the end pose) and the mass
-    // moved out along the normal by its depth.
-    if (collide) push_out_of_scalp(*in.scalp, end_poses, p, s.x[i - 1], s.x[i], nullptr, true);
-  }
+    return len > 0 ? Vec3(s.x[i - 1] + s.rest_length_m * d / len) : Vec3(s.x[i - 1] + s.rest_length_m * Vec3(0, -1, 0));
+  };
+  const bool collide = in.scalp && in.response == ContactResponse::projection;
+  int contacts = 0;
+  for (size_t m = 1; m < n; ++m)
+    for (int k = first; k < first + count; ++k) {
+      const size_t i = size_t(k) * n + m;
+      s.x[i] = restore(i);
+      // A mass whose whole move, from where it was to where the length puts
+      // it, meets no scalp stays outside (its move is one query). Otherwise:
+      // contact inside the sweep, on the prediction before its length is
+      // restored, so the chain stays at rest length; then, as the length
+      // constraint can swing the mass through the surface, the segment from
+      // its parent is checked too (at the end pose) and the mass moved out
+      // along the normal by its depth.
+      Vec3 surface, normal;
+      if (!collide || !in.scalp->reached(poses, w.x_prev[i], s.x[i], surface, normal)) continue;
+      if (push_out_of_scalp(*in.scalp, poses, p, w.x_prev[i], predicted[i], nullptr)) ++contacts;
+      s.x[i] = restore(i);
+      push_out_of_scalp(*in.scalp, end_poses, p, s.x[i - 1], s.x[i], nullptr, true);
+    }
   // v_i = (x_i - x_prev_i) / dt - damping * d_{i+1} / dt, d = the child's correction.
-  for (size_t i = 0; i < s.x.size(); ++i) {
-    if (s.is_root(i)) continue;
-    Vec3 v = (s.x[i] - w.x_prev[i]) / dt;
-    if ((i + 1) % n) v -= in.ftl_damping * (s.x[i + 1] - predicted[i + 1]) / dt;
-    s.v[i] = v;
-  }
+  for (int k = first; k < first + count; ++k)
+    for (size_t i = size_t(k) * n + 1, last = size_t(k + 1) * n; i < last; ++i) {
+      Vec3 v = (s.x[i] - w.x_prev[i]) / dt;
+      if (i + 1 < last) v -= in.ftl_damping * (s.x[i + 1] - predicted[i + 1]) / dt;
+      s.v[i] = v;
+    }
+  return contacts;
+}
+
+StepStats ftl_step(HairState& s, const StepInputs& in, StepScratch& w) {
+  StepStats st;
+  external_forces(s, *in.physics, w.f);
+  st.scalp_contacts = paper_contact(s, in, w.f);
+  w.x_prev.resize(s.x.size());
+  w.predicted.resize(s.x.size());
+  const ScalpContact::StepPoses poses(in.pose0, in.pose1), end_poses(in.pose1, in.pose1);
+  constexpr int kBlock = 4;  // strands in lockstep
+  const int strands = s.strands(), blocks = (strands + kBlock - 1) / kBlock;
+  int contacts = 0;
+#pragma omp parallel for schedule(guided) num_threads(in.threads) reduction(+ : contacts) if (in.threads > 1)
+  for (int b = 0; b < blocks; ++b)
+    contacts += ftl_strands(s, in, w, b * kBlock, std::min(kBlock, strands - b * kBlock), poses, end_poses);
+  st.scalp_contacts += contacts;
   return st;
 }
 

@@ -37,6 +37,7 @@ struct StepInputs {
   double dt = 1.0 / 30;
   double ftl_damping = 0.9;                     // ftl's s_damping
   int xpbd_iterations = 4;                      // Gauss-Seidel sweeps per (sub)step
+  int threads = 1;                              // ftl: strands in parallel (same answer for any count)
 };
 
 // What a step reports.

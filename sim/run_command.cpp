@@ -99,13 +99,14 @@ void add_run_command(CLI::App& app) {
         {"frames_simulated", r.frames}, {"max_stretch", r.max_stretch}, {"frames", frames},
         {"timings_s", {{"open", r.timings.open_s}, {"grow", r.timings.grow_s}, {"settle", r.timings.settle_s},
                        {"simulate", r.timings.simulate_s}, {"render", render_s},
-                       {"ms_per_frame", 1e3 * r.timings.simulate_s / r.frames}, {"max_frame_ms", r.timings.max_frame_ms}}}};
+                       {"ms_per_frame", 1e3 * r.timings.simulate_s / r.frames}, {"max_frame_ms", r.timings.max_frame_ms}}},
+        {"threads", scene_threads(scene)}};
     write_file_atomically(dir / "frames.bin", bin);
     write_file_atomically(dir / "frames.json", index.dump(2) + "\n");
     write_file_atomically(dir / "scene.json", scene_to_json(scene).dump(2) + "\n");
-    std::fprintf(stderr, "hairsim run: %d strands x %d masses, %d frames in %.2f s (%.3f ms per frame, max %.3f), "
-                 "max stretch %.2f %%, %d renders; wrote %s\n", r.strands, r.masses_per_strand, r.frames,
-                 r.timings.simulate_s, 1e3 * r.timings.simulate_s / r.frames, r.timings.max_frame_ms, 100 * r.max_stretch,
+    std::fprintf(stderr, "hairsim run: %d strands x %d masses, %d frames in %.2f s on %d threads (%.3f ms per frame, "
+                 "max %.3f), max stretch %.2f %%, %d renders; wrote %s\n", r.strands, r.masses_per_strand, r.frames,
+                 r.timings.simulate_s, scene_threads(scene), 1e3 * r.timings.simulate_s / r.frames, r.timings.max_frame_ms, 100 * r.max_stretch,
                  rendered, o->out.c_str());
   });
 }

@@ -76,6 +76,7 @@ RunResult run_scene(const Scene& sc, const std::function<void(int, int)>& progre
     damped.air_friction_n_s_per_m = std::max(physics.air_friction_n_s_per_m, 2e-4);
     StepInputs in;
     in.physics = &damped, in.scalp = &settle_scalp, in.pose0 = in.pose1 = start, in.dt = 1.0 / 120;
+    in.threads = scene_threads(sc);
     StepScratch w;
     for (int k = 0; k < 120; ++k) step(Integrator::ftl, s, in, w);
     for (auto& v : s.v) v.setZero();
@@ -92,6 +93,7 @@ RunResult run_scene(const Scene& sc, const std::function<void(int, int)>& progre
   in.scalp = sc.collision.scalp == ScalpMethod::none ? nullptr : &scalp;
   in.response = sc.forces.contact;
   in.dt = sc.time.frame_s / sc.time.substeps;
+  in.threads = scene_threads(sc);
   StepScratch w;
   auto keep = [&](int index, double t, const Eigen::Isometry3d& pose, int contacts, int pairs) {
     RunFrame f{index, t, pose, {}, contacts, pairs};

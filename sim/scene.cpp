@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "core/error.h"
+#include "core/machine.h"
 
 namespace hairlod {
 
@@ -348,7 +349,8 @@ json motion_json(const MotionSpec& m) {
 
 Scene parse_scene(const json& j, const std::filesystem::path& base_dir, const std::string& file_label) {
   const Section top(file_label, j, "",
-                    {"package", "hair", "motion", "wind", "time", "integrator", "forces", "collision", "outputs"});
+                    {"package", "hair", "motion", "wind", "time", "integrator", "forces", "collision", "outputs",
+                     "threads"});
   Scene scene;
   if (!top.has("package")) top.error("missing required key \"package\" (the scalp_tools preprocess output folder)");
   const json& package = top.at("package");
@@ -374,7 +376,12 @@ Scene parse_scene(const json& j, const std::filesystem::path& base_dir, const st
   collision.read("hair_tolerance_m", scene.collision.hair_tolerance_m, kPositive);
   collision.read("shell_thickness_m", scene.collision.shell_thickness_m, kPositive);
   read_outputs(top, scene.outputs);
+  top.read("threads", scene.threads, IntRange{0, 1024});
   return scene;
+}
+
+int scene_threads(const Scene& s) {
+  return s.threads > 0 ? s.threads : hardware_threads();
 }
 
 Scene read_scene(const std::filesystem::path& file) {
@@ -429,6 +436,7 @@ json scene_to_json(const Scene& s) {
        {{"frames_every", s.outputs.frames_every},
         {"render_frames", s.outputs.render_frames},
         {"render_size", s.outputs.render_size}}},
+      {"threads", s.threads},
   };
 }
 

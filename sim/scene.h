@@ -145,8 +145,12 @@ struct Scene {
   ForcesSpec forces;
   CollisionSpec collision;
   OutputsSpec outputs;
+  int threads = 0;  // 0 .. 1024 strands stepped in parallel (0: every core); the frames do not depend on it
   bool operator==(const Scene&) const = default;
 };
+
+// threads resolved: 0 is the machine's hardware threads.
+int scene_threads(const Scene& s);
 
 // Reads and checks a scene file; errors start with the file's path. The
 // package path is taken relative to the file's folder (not checked to exist).

@@ -3,12 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
-#include <thread>
 
+#include "core/machine.h"
 #include "io/atomic_write.h"
 #include "io/run_plot.h"
 #include "sim/bench_stability.h"
@@ -71,13 +70,6 @@ nlohmann::json per_method(const StabilityResult& r, const StabilityParams& p) {
   return out;
 }
 
-std::string cpu_model() {
-  std::ifstream in("/proc/cpuinfo");
-  for (std::string line; std::getline(in, line);)
-    if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
-  return "unknown";
-}
-
 nlohmann::json summary(const StabilityResult& r, const StabilityParams& p, const std::string& command) {
   nlohmann::json refs = nlohmann::json::array(), rows = nlohmann::json::array();
   for (const auto& ref : r.references) {
@@ -99,7 +91,7 @@ nlohmann::json summary(const StabilityResult& r, const StabilityParams& p, const
                     {"us_per_step", row.us_per_step}});
   }
   return {{"command", command},
-          {"machine", {{"cpu", cpu_model()}, {"hardware_threads", std::thread::hardware_concurrency()}, {"threads_used", 1}}},
+          {"machine", {{"cpu", cpu_model()}, {"hardware_threads", hardware_threads()}, {"threads_used", 1}}},
           {"scenario", {{"strands", p.strands}, {"masses", p.masses}, {"length_m", p.length_m},
                         {"strand_mass_kg", p.strand_mass_kg}, {"head_radius_m", p.head_radius_m},
                         {"air_friction_n_s_per_m", p.air_friction_n_s_per_m},

@@ -40,7 +40,7 @@ add_library(hairlod_core STATIC
 target_include_directories(hairlod_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hairlod_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE assimp::assimp PkgConfig::STB TinyGLTF::TinyGLTF hairlod_warnings)
+  PRIVATE assimp::assimp PkgConfig::STB TinyGLTF::TinyGLTF OpenMP::OpenMP_CXX hairlod_warnings)
 target_compile_definitions(hairlod_core PRIVATE
   HAIRLOD_PLOT_SCRIPT_DEFAULT="${CMAKE_CURRENT_SOURCE_DIR}/plot/plot.py")
 

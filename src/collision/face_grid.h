@@ -24,14 +24,15 @@ struct FaceGrid {
   std::vector<int> faces;
 
   // Cell index range [lo, hi] of a box along each axis, clamped to the grid;
-  // false when the box misses the grid.
-  bool cells_of(const Eigen::AlignedBox3d& box, Eigen::Vector3i& lo, Eigen::Vector3i& hi) const {
+  // false when the box misses the grid. u = (x - origin) / cell is compared
+  // before it is truncated, and truncation is floor for u >= 0.
+  bool cells_of(const Eigen::Vector3d& box_min, const Eigen::Vector3d& box_max, Eigen::Vector3i& lo,
+                Eigen::Vector3i& hi) const {
     for (int a = 0; a < 3; ++a) {
-      const double l = std::floor((box.min()[a] - origin[a]) * inv_cell);
-      const double h = std::floor((box.max()[a] - origin[a]) * inv_cell);
+      const double l = (box_min[a] - origin[a]) * inv_cell, h = (box_max[a] - origin[a]) * inv_cell;
       if (!(h >= 0 && l < dims[a])) return false;  // also false for NaN
       lo[a] = l < 0 ? 0 : int(l);
-      hi[a] = h >= dims[a] ? dims[a] - 1 : int(h);
+      hi[a] = h < dims[a] ? int(h) : dims[a] - 1;
     }
     return true;
   }
@@ -60,7 +61,7 @@ inline FaceGrid build_face_grid(const std::vector<Eigen::AlignedBox3d>& boxes, d
   for (int pass = 0; pass < 2; ++pass) {
     for (int f = 0; f < int(boxes.size()); ++f) {
       Eigen::Vector3i lo, hi;
-      g.cells_of(boxes[size_t(f)], lo, hi);
+      g.cells_of(boxes[size_t(f)].min(), boxes[size_t(f)].max(), lo, hi);
       for (int k = lo.z(); k <= hi.z(); ++k)
         for (int j = lo.y(); j <= hi.y(); ++j)
           for (int i = lo.x(); i <= hi.x(); ++i) {

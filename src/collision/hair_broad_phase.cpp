@@ -109,6 +109,43 @@ void radix_sort(std::vector<Entry>& e, std::vector<Entry>& tmp, int bits) {
   }
 }
 
+struct Rows {
+  std::uint64_t start[5], len[5];  // each forward row's first key relative to the cell's, and its length
+};
+
+// The cells whose entries are E[begin, end) (whole cells) against themselves
+// and their forward rows; E[n] is a sentinel key above every cell.
+void sweep(const Entry* E, int n, int begin_at, int end_at, const Rows& rows, Close& close,
+           std::vector<ClosePair>& out) {
+  if (begin_at >= end_at) return;
+  const auto test = [&](const Entry& a, const Entry& b) {
+    if (a.strand != b.strand && close(a.mass, b.mass))
+      out.push_back({std::min(a.mass, b.mass), std::max(a.mass, b.mass)});
+  };
+  const auto key_less = [](const Entry& x, std::uint64_t k) { return x.key < k; };
+  int cursor[5];
+  for (int r = 0; r < 5; ++r)
+    cursor[r] = int(std::lower_bound(E, E + n, E[begin_at].key + rows.start[r], key_less) - E);
+  for (int begin = begin_at, end = begin_at; begin < end_at; begin = end) {
+    const std::uint64_t key = E[begin].key;
+    while (E[end].key == key) ++end;
+    for (int u = begin; u < end; ++u)
+      for (int v = u + 1; v < end; ++v) test(E[u], E[v]);
+    for (int r = 0; r < 5; ++r) {
+      const std::uint64_t first = key + rows.start[r], last = first + rows.len[r] - 1;
+      // A cursor usually moves by 0, 1 or 2 entries: two branch-free steps,
+      // then a loop that is rarely entered.
+      int c = cursor[r];
+      c += int(E[c].key < first);
+      c += int(E[c].key < first);
+      while (E[c].key < first) ++c;
+      cursor[r] = c;
+      for (; E[c].key <= last; ++c)
+        for (int u = begin; u < end; ++u) test(E[u], E[c]);
+    }
+  }
+}
+
 // Uniform grid as sorted cell keys. Integer cell coordinates are taken from
 // the set's min corner, x = floor((p - min) / h), so they stay small and
 // exact 10 km from the origin; the rounding of p - min and of the division
@@ -121,7 +158,7 @@ void radix_sort(std::vector<Entry>& e, std::vector<Entry>& tmp, int bits) {
 // start only moves forward (one cursor per row: a merge, no lookups). Half
 // the 27-stencil meets each pair of cells once: the cell itself, (0, 0, +1)
 // and the rows (0, +1), (+1, -1), (+1, 0), (+1, +1).
-void uniform_grid(const StrandSet& set, double tol, Close& close, std::vector<ClosePair>& out) {
+void uniform_grid(const StrandSet& set, double tol, Close& close, std::vector<ClosePair>& out, int threads) {
   const int n = int(set.positions.size()), m = set.masses_per_strand;
   if (n == 0) return;
   Vec3 lo = set.positions[0], hi = lo;
@@ -145,27 +182,33 @@ void uniform_grid(const StrandSet& set, double tol, Close& close, std::vector<Cl
   radix_sort(e, tmp, std::bit_width(max_key));
 
   e.push_back({~std::uint64_t(0), 0, 0});  // sentinel: every scan stops at n
-  const Entry* const E = e.data();
-  const auto test = [&](const Entry& a, const Entry& b) {
-    if (a.strand != b.strand && close(a.mass, b.mass))
-      out.push_back({std::min(a.mass, b.mass), std::max(a.mass, b.mass)});
-  };
   // First key of each forward row, relative to the cell's key, and its length.
-  const std::uint64_t row_start[5] = {1, nz - 1, (ny - 1) * nz - 1, ny * nz - 1, (ny + 1) * nz - 1};
-  const std::uint64_t row_len[5] = {1, 3, 3, 3, 3};
-  int cursor[5] = {0, 0, 0, 0, 0};
-  for (int begin = 0, end = 0; begin < n; begin = end) {
-    const std::uint64_t key = E[begin].key;
-    while (E[end].key == key) ++end;
-    for (int u = begin; u < end; ++u)
-      for (int v = u + 1; v < end; ++v) test(E[u], E[v]);
-    for (int r = 0; r < 5; ++r) {
-      const std::uint64_t first = key + row_start[r], last = first + row_len[r] - 1;
-      int c = cursor[r];
-      while (E[c].key < first) ++c;
-      cursor[r] = c;
-      for (; E[c].key <= last; ++c)
-        for (int u = begin; u < end; ++u) test(E[u], E[c]);
+  const Rows rows{{1, nz - 1, (ny - 1) * nz - 1, ny * nz - 1, (ny + 1) * nz - 1}, {1, 3, 3, 3, 3}};
+  // Runs of whole cells, a few per thread (their costs differ with the
+  // density), each swept with its own cursors.
+  const int chunks = threads > 1 && n >= 2048 ? 4 * threads : 1;
+  std::vector<int> cut(size_t(chunks) + 1, n);
+  cut[0] = 0;
+  for (int c = 1; c < chunks; ++c) {
+    int k = std::max(cut[size_t(c) - 1], int((long long)n * c / chunks));
+    while (k > 0 && k < n && e[size_t(k)].key == e[size_t(k) - 1].key) ++k;
+    cut[size_t(c)] = k;
+  }
+  const Entry* const E = e.data();  // e is thread_local: the workers must not name it
+  if (chunks == 1) {
+    sweep(E, n, 0, n, rows, close, out);
+  } else {
+    std::vector<std::vector<ClosePair>> parts(static_cast<size_t>(chunks));
+    std::vector<long long> tests(static_cast<size_t>(chunks), 0);
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+    for (int c = 0; c < chunks; ++c) {
+      Close local{close.p, close.tol2};
+      sweep(E, n, cut[size_t(c)], cut[size_t(c) + 1], rows, local, parts[size_t(c)]);
+      tests[size_t(c)] = local.tests;
+    }
+    for (int c = 0; c < chunks; ++c) {
+      out.insert(out.end(), parts[size_t(c)].begin(), parts[size_t(c)].end());
+      close.tests += tests[size_t(c)];
     }
   }
   std::sort(out.begin(), out.end());
@@ -183,7 +226,7 @@ const char* broad_phase_name(BroadPhase b) {
 }
 
 std::vector<ClosePair> close_pairs(const StrandSet& strands, double tolerance_m, BroadPhase method,
-                                   BroadPhaseStats* stats) {
+                                   BroadPhaseStats* stats, int threads) {
   validate(strands, tolerance_m);
   Close close{strands.positions, tolerance_m * tolerance_m};
   long long box_tests = 0;
@@ -192,7 +235,7 @@ std::vector<ClosePair> close_pairs(const StrandSet& strands, double tolerance_m,
   switch (method) {
     case BroadPhase::exhaustive: exhaustive(strands, close, out); break;
     case BroadPhase::strand_boxes: strand_boxes(strands, tolerance_m, close, out, box_tests); break;
-    case BroadPhase::uniform_grid: uniform_grid(strands, tolerance_m, close, out); break;
+    case BroadPhase::uniform_grid: uniform_grid(strands, tolerance_m, close, out, threads); break;
   }
   if (stats) *stats = {close.tests, box_tests};
   return out;

@@ -47,8 +47,9 @@ struct BroadPhaseStats {
   long long box_tests = 0;       // mass-box tests (strand_boxes)
 };
 
-// Sorted by (i, j).
+// Sorted by (i, j). threads > 1: uniform_grid sweeps runs of cells in
+// parallel (the same list).
 std::vector<ClosePair> close_pairs(const StrandSet& strands, double tolerance_m, BroadPhase method,
-                                   BroadPhaseStats* stats = nullptr);
+                                   BroadPhaseStats* stats = nullptr, int threads = 1);
 
 }  // namespace hairlod

@@ -8,8 +8,8 @@
 //   edge sides    e_uv = d . ((u - p) x (v - p)),  d = q - p  (Plucker-style
 //                 side of the line pq relative to edge uv)
 //                 contact <=> e_ab, e_bc, e_ca all >= 0 or all <= 0
-//   coplanar      sp = sq = 0: the same questions in 2D, dropping n's
-//                 largest axis.
+//   coplanar      |sp|, |sq| within the plane's rounding (edge_slack): the
+//                 same questions in 2D, dropping n's largest axis.
 // Why no gaps:
 //   - e_uv for a shared edge is computed from the same two vertices and p in
 //     the neighbouring triangle with u and v swapped, and fl(x y - z w) =
@@ -81,13 +81,18 @@ inline double coplanar_contact(const Eigen::Vector3d& p, const Eigen::Vector3d& 
 // none, given the plane sides sp = plane_side(planes, p), sq = plane_side(planes, q).
 inline double segment_triangle_contact(const Eigen::Vector3d& p, const Eigen::Vector3d& q, const TrianglePlanes& planes,
                                        double sp, double sq) {
-  if ((sp > 0 && sq > 0) || (sp < 0 && sq < 0)) return -1;
   const Eigen::Vector3d &a = planes.v[0], &b = planes.v[1], &c = planes.v[2];
-  if (sp == 0 && sq == 0) return detail::coplanar_contact(p, q, a, b, c, planes.n);
+  // Both ends on the plane to within its rounding (edge_slack): the edge
+  // sides below are then products of rounding noise, so the question is
+  // asked in 2D. (Without this a segment 1e-17 m off the plane and 0.26 mm
+  // beside the triangle was reported touching it.)
+  if (std::abs(sp) <= edge_slack(p) && std::abs(sq) <= edge_slack(q))
+    return detail::coplanar_contact(p, q, a, b, c, planes.n);
+  if ((sp > 0 && sq > 0) || (sp < 0 && sq < 0)) return -1;
   const Eigen::Vector3d d = q - p, A = a - p, B = b - p, C = c - p;
   const double eab = d.dot(A.cross(B)), ebc = d.dot(B.cross(C)), eca = d.dot(C.cross(A));
   if (!((eab >= 0 && ebc >= 0 && eca >= 0) || (eab <= 0 && ebc <= 0 && eca <= 0))) return -1;
-  return std::clamp(sp / (sp - sq), 0.0, 1.0);  // sp != sq: not both zero, not of one strict sign
+  return std::clamp(sp / (sp - sq), 0.0, 1.0);  // sp != sq: not both (near) zero, not of one strict sign
 }
 
 // The same for planes = triangle_planes(a, b, c) (nonzero area).

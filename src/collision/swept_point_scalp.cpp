@@ -42,6 +42,14 @@ struct SweptPointScalpCollider::Impl {
   std::vector<Eigen::AlignedBox3d> boxes;   // each face with its shell, a few ulps wider
   BoxTree tree;                             // over the boxes (box_tree)
   FaceGrid grid;                            // of the boxes (face_grid)
+  // Per grid entry, its face's plane, stored in cell order so a query reads
+  // it in sequence and drops most faces on their plane sides alone.
+  struct CellPlane {
+    Eigen::Vector3d n;
+    double c;
+    int face;
+  };
+  std::vector<CellPlane> cell_planes;  // parallel to grid.faces
 };
 
 SweptPointScalpCollider::SweptPointScalpCollider(const TriMesh& scalp, const ShellParams& shell, SweptBroadPhase broad)
@@ -75,6 +83,7 @@ SweptPointScalpCollider::SweptPointScalpCollider(const TriMesh& scalp, const She
     // cell holds a few faces.
     std::nth_element(extents.begin(), extents.begin() + extents.size() / 2, extents.end());
     im.grid = build_face_grid(im.boxes, std::max(0.5 * extents[extents.size() / 2], 1e-9));
+    for (const int f : im.grid.faces) im.cell_planes.push_back({im.planes[size_t(f)].n, im.planes[size_t(f)].c, f});
   }
 }
 
@@ -98,8 +107,9 @@ struct Best {
   Best(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const ShellParams& sh)
       : p0(a), p1(b), slack(edge_slack(b)), shell(sh) {}
 
-  void offer(const TrianglePlanes& pl, int f) {
-    const double sp = plane_side(pl, p0), sq = plane_side(pl, p1);
+  void offer(const TrianglePlanes& pl, int f) { offer(pl, f, plane_side(pl, p0), plane_side(pl, p1)); }
+  // sp, sq: plane_side of p0 and p1 (the same arithmetic, computed by the caller).
+  void offer(const TrianglePlanes& pl, int f, double sp, double sq) {
     const double c = segment_triangle_contact(p0, p1, pl, sp, sq);
     if (c >= 0 && (c < t || (c == t && f < face))) t = c, face = f;
     if (face < 0 && in_triangle_shell(pl, p1, sq, slack, shell)) {
@@ -109,10 +119,6 @@ struct Best {
     }
   }
 };
-
-bool overlap(const Eigen::AlignedBox3d& a, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
-  return (a.min().array() <= hi.array()).all() && (lo.array() <= a.max().array()).all();
-}
 
 // Depth-first, nearer child first, pruned by the earliest crossing so far.
 // Shell hits at p1 count only when the path crosses nothing; until a crossing
@@ -157,17 +163,23 @@ SweptHit SweptPointScalpCollider::query(const Eigen::Vector3d& p0, const Eigen::
   if (im.broad == SweptBroadPhase::box_tree) {
     tree_search(im.tree, im.planes, best);
   } else {
-    // Every face whose box overlaps the segment's box, cell by cell.
+    // Every face listed in the cells the segment's box covers. A face with
+    // both ends in front of its plane and p1 beyond the shell's front side
+    // can neither be crossed nor hold p1 in its shell (in_triangle_shell's
+    // first test, on the same plane sides): dropped without its corners.
     const Eigen::Vector3d lo = p0.cwiseMin(p1), hi = p0.cwiseMax(p1);
+    const double front = im.shell.tolerance_m + best.slack;
     Eigen::Vector3i c0, c1;
-    if (im.grid.cells_of(Eigen::AlignedBox3d(lo, hi), c0, c1))
+    if (im.grid.cells_of(lo, hi, c0, c1))
       for (int k = c0.z(); k <= c1.z(); ++k)
         for (int j = c0.y(); j <= c1.y(); ++j)
           for (int i = c0.x(); i <= c1.x(); ++i) {
             const int c = im.grid.cell(i, j, k);
             for (int e = im.grid.first[size_t(c)]; e < im.grid.first[size_t(c) + 1]; ++e) {
-              const int f = im.grid.faces[size_t(e)];
-              if (overlap(im.boxes[size_t(f)], lo, hi)) best.offer(im.planes[size_t(f)], f);
+              const Impl::CellPlane& cp = im.cell_planes[size_t(e)];
+              const double sp = cp.n.dot(p0) - cp.c, sq = cp.n.dot(p1) - cp.c;  // plane_side's arithmetic
+              if (sp > 0 && sq > front) continue;
+              best.offer(im.planes[size_t(cp.face)], cp.face, sp, sq);
             }
           }
   }

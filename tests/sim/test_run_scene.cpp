@@ -70,11 +70,25 @@ TEST(RunScene, ViolentShakeLeavesNoMassInsideTheHeadUnderTheScalp) {
   EXPECT_TRUE(r.finite);
 }
 
-TEST(RunScene, SameSceneGivesBitIdenticalFrames) {
+TEST(RunScene, SameSceneGivesBitIdenticalFramesOnAnyNumberOfThreads) {
   ASSERT_TRUE(test::have(test::synthetic_head_obj()));
   Scene sc = violent_shake();
   sc.time.duration_s = 0.3;
+  sc.threads = 1;
   const RunResult a = run_scene(sc, nullptr), b = run_scene(sc, nullptr);
-  ASSERT_EQ(a.kept.size(), b.kept.size());
-  for (size_t k = 0; k < a.kept.size(); ++k) EXPECT_EQ(a.kept[k].positions, b.kept[k].positions);
+  sc.threads = 2;
+  const RunResult two = run_scene(sc, nullptr);
+  sc.threads = 5;  // more threads than this machine's cores
+  const RunResult five = run_scene(sc, nullptr);
+  for (const RunResult* r : {&b, &two, &five}) {
+    ASSERT_EQ(a.kept.size(), r->kept.size());
+    long long contacts = 0;
+    for (size_t k = 0; k < a.kept.size(); ++k) {
+      EXPECT_EQ(a.kept[k].positions, r->kept[k].positions) << "frame " << k;
+      EXPECT_EQ(a.kept[k].scalp_contacts, r->kept[k].scalp_contacts) << "frame " << k;
+      EXPECT_EQ(a.kept[k].hair_pairs, r->kept[k].hair_pairs) << "frame " << k;
+      contacts += a.kept[k].scalp_contacts;
+    }
+    EXPECT_GT(contacts, 0) << "the scene must touch the head";
+  }
 }

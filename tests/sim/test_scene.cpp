@@ -38,6 +38,7 @@ Scene unusual_scene() {
   s.forces = {3.7, 2e-5, 0.1, 0.2, 0.3, ContactModel::projection, 0.45};
   s.collision = {ScalpCollision::sdf_grid, CollisionSurface::scalp, HairCollision::uniform_grid, 0.001, 0.003};
   s.outputs = {2, {0, 10, 45}, {640, 360}};
+  s.threads = 3;
   return s;
 }
 
@@ -73,7 +74,8 @@ TEST(Scene, ReadsEveryKey) {
                "scalp_absorption": 0.2, "scalp_repulsion": 0.3, "contact": "projection", "coulomb_mu": 0.45},
     "collision": {"scalp": "paper_binary_search", "hair": "paper_strand_boxes",
                   "hair_tolerance_m": 0.001, "shell_thickness_m": 0.003},
-    "outputs": {"frames_every": 2, "render_frames": [0, 10, 45], "render_size": [640, 360]}
+    "outputs": {"frames_every": 2, "render_frames": [0, 10, 45], "render_size": [640, 360]},
+    "threads": 3
   })");
   const Scene s = parse(j);
   EXPECT_EQ(s.package, kBase / "pkg");
@@ -90,6 +92,8 @@ TEST(Scene, ReadsEveryKey) {
   EXPECT_EQ(s.collision,
             (CollisionSpec{ScalpCollision::paper_binary_search, CollisionSurface::head, HairCollision::paper_strand_boxes, 0.001, 0.003}));
   EXPECT_EQ(s.outputs, (OutputsSpec{2, {0, 10, 45}, {640, 360}}));
+  EXPECT_EQ(s.threads, 3);
+  EXPECT_EQ(scene_threads(s), 3);
 }
 
 TEST(Scene, ReadsKeyframesWithMissingPartsAtZero) {
@@ -213,6 +217,7 @@ TEST(Scene, OutOfRangeValuesGiveTheRange) {
       {{{"forces", {{"gravity_mps2", -9.81}}}}, "\"forces.gravity_mps2\" = -9.81 is outside [0.0, 100.0]"},
       {{{"collision", {{"shell_thickness_m", 0}}}}, "\"collision.shell_thickness_m\" = 0.0 must be > 0.0"},
       {{{"outputs", {{"frames_every", 0}}}}, "\"outputs.frames_every\" = 0 is outside [1, 1000000]"},
+      {{{"threads", -1}}, "\"threads\" = -1 is outside [0, 1024]"},
       {{{"outputs", {{"render_frames", {0, -3}}}}}, "\"outputs.render_frames[1]\" = -3 is outside [0, 2147483647]"},
       {{{"outputs", {{"render_size", {480, 8}}}}}, "\"outputs.render_size[1]\" = 8 is outside [16, 8192]"},
       {{{"outputs", {{"render_size", {8193, 480}}}}}, "\"outputs.render_size[0]\" = 8193 is outside [16, 8192]"},

@@ -70,6 +70,11 @@ TEST(HairBroadPhase, MethodsAgreeOnHangingHair) {
       const std::vector<ClosePair> truth = close_pairs(set, tol, BroadPhase::exhaustive, &st[0]);
       for (int k = 1; k < 3; ++k)
         EXPECT_EQ(close_pairs(set, tol, kMethods[k], &st[k]), truth) << broad_phase_name(kMethods[k]);
+      for (int threads : {2, 3, 7}) {  // runs of cells swept in parallel: the same list, the same tests
+        BroadPhaseStats par;
+        EXPECT_EQ(close_pairs(set, tol, BroadPhase::uniform_grid, &par, threads), truth) << threads << " threads";
+        EXPECT_EQ(par.distance_tests, st[2].distance_tests) << threads << " threads";
+      }
       EXPECT_GT(truth.size(), 20u) << "the strands must actually meet";
       for (const ClosePair& p : truth) {
         ASSERT_NE(p.i / 80, p.j / 80);
@@ -100,6 +105,7 @@ TEST(HairBroadPhase, RandomCloudsOfSingleMassStrands) {
   EXPECT_GT(truth.size(), 100u);
   EXPECT_EQ(close_pairs(set, 0.0007, BroadPhase::strand_boxes), truth);
   EXPECT_EQ(close_pairs(set, 0.0007, BroadPhase::uniform_grid), truth);
+  EXPECT_EQ(close_pairs(set, 0.0007, BroadPhase::uniform_grid, nullptr, 2), truth);
 }
 
 TEST(HairBroadPhase, TimePerCallFor100StrandsOf80Masses) {

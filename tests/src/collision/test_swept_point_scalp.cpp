@@ -220,6 +220,22 @@ TEST(SweptPointScalp, SingleTriangleCases) {
   EXPECT_FALSE(c.query({0.8, 0.8, 1}, {0.8, 0.8, -1}).hit) << "beside the triangle";
 }
 
+// Found when the face grid stopped filtering faces by their boxes: a segment
+// 1.4e-17 m off a face's plane (its end exactly on it, as computed) and
+// 0.26 mm beside the triangle. Its edge sides are products of rounding noise;
+// they came out of one sign and the predicate said "touching at t = 1".
+// Exact CGAL: no contact.
+TEST(SweptPointScalp, SegmentAlmostInTheFacePlaneBesideTheTriangleDoesNotTouchIt) {
+  const Eigen::Vector3d a(-0x1.ba2e34a15aea4p-5, -0x1.62771ca2cecefp-8, -0x1.282af000d662cp-4);
+  const Eigen::Vector3d b(-0x1.b99a29922283ep-5, -0x1.26b5b97f2380ap-7, -0x1.27595fb66fc9p-4);
+  const Eigen::Vector3d c(-0x1.c873b3b56b371p-5, -0x1.d3ed410b559cap-8, -0x1.1ea7eeb73f616p-4);
+  const Segment3 s{{-0x1.b41e0f09c2f3fp-5, -0x1.ba4b3e216726ap-9, -0x1.2ca2f0bd4cabdp-4},
+                   {-0x1.b9f3a07a0783cp-5, -0x1.51fd3828c538ap-8, -0x1.2864d6ac63cfdp-4}};
+  ASSERT_FALSE(exact::segment_intersects_triangle(s, a, b, c));
+  EXPECT_GT(segment_triangle_distance(s, {a, b, c}), 2e-4);
+  EXPECT_LT(segment_triangle_contact(s.a, s.b, triangle_planes(a, b, c)), 0);
+}
+
 TEST(SweptPointScalp, PredicateAgreesWithExactCgalOnEveryFace) {
   const TriMesh& scalp = test::remeshed_synthetic_scalp();
   unsigned seed = 20;
@@ -366,7 +382,7 @@ TEST(SweptPointScalp, FaceGridAndBoxTreeGiveTheSameAnswer) {
       const SweptHit g = grid.query(s.a, s.b), b = tree.query(s.a, s.b);
       ++queries;
       hits += g.hit;
-      ASSERT_EQ(g.hit, b.hit) << s.a.transpose() << " -> " << s.b.transpose();
+      ASSERT_EQ(g.hit, b.hit) << s.a.transpose() << " -> " << s.b.transpose() << " grid face " << g.face << " tree face " << b.face;
       ASSERT_EQ(g.face, b.face);
       ASSERT_EQ(g.t, b.t);
       ASSERT_EQ(g.point, b.point);
