@@ -19,9 +19,16 @@ void spring(const HairState& s, size_t i, size_t j, double k, double c, double r
 
 }  // namespace
 
-void add_gravity(const HairState& s, const HairPhysics& p, Forces& f) {
+std::pair<size_t, size_t> masses_of(const HairState& s, StrandRange r) {
+  const size_t n = size_t(s.masses_per_strand);
+  const size_t last = r.count < 0 ? s.x.size() : size_t(r.first + r.count) * n;
+  return {size_t(r.first) * n, last};
+}
+
+void add_gravity(const HairState& s, const HairPhysics& p, Forces& f, StrandRange r) {
   const Eigen::Vector3d g(0, -s.mass_kg * p.gravity_mps2, 0);
-  for (auto& fi : f) fi += g;
+  const auto [begin, end] = masses_of(s, r);
+  for (size_t i = begin; i < end; ++i) f[i] += g;
 }
 
 void add_springs(const HairState& s, const HairPhysics& p, Forces& f) {
@@ -30,15 +37,17 @@ void add_springs(const HairState& s, const HairPhysics& p, Forces& f) {
     if ((i + 1) % n) spring(s, i, i + 1, p.stiffness_n_per_m, p.spring_damping_n_s_per_m, s.rest_length_m, f);
 }
 
-void add_bending(const HairState& s, const HairPhysics& p, Forces& f) {
+void add_bending(const HairState& s, const HairPhysics& p, Forces& f, StrandRange r) {
   if (p.bending_n_per_m == 0) return;
   const size_t n = size_t(s.masses_per_strand);
-  for (size_t i = 0; i + 2 < s.x.size(); ++i)
+  const auto [begin, end] = masses_of(s, r);
+  for (size_t i = begin; i + 2 < end; ++i)
     if (i % n + 2 < n) spring(s, i, i + 2, p.bending_n_per_m, 0, 2 * s.rest_length_m, f);
 }
 
-void add_air_friction(const HairState& s, const HairPhysics& p, Forces& f) {
-  for (size_t i = 0; i < s.x.size(); ++i) f[i] -= p.air_friction_n_s_per_m * (s.v[i] - p.wind_mps);
+void add_air_friction(const HairState& s, const HairPhysics& p, Forces& f, StrandRange r) {
+  const auto [begin, end] = masses_of(s, r);
+  for (size_t i = begin; i < end; ++i) f[i] -= p.air_friction_n_s_per_m * (s.v[i] - p.wind_mps);
 }
 
 void total_forces(const HairState& s, const HairPhysics& p, Forces& f) {

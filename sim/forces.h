@@ -8,6 +8,7 @@
 //                 length 2 L and stiffness k_b (a linear stand-in for
 //                 bending stiffness; 0 in the paper's model)
 //   air friction  f_i += -c_air (v_i - wind)        (the paper's, plus wind)
+#include <utility>
 #include <vector>
 
 #include "sim/hair_state.h"
@@ -16,10 +17,17 @@ namespace hairlod {
 
 using Forces = std::vector<Eigen::Vector3d>;
 
-void add_gravity(const HairState& s, const HairPhysics& p, Forces& f);
+// Strands [first, first + count); the default is every strand.
+struct StrandRange {
+  int first = 0, count = -1;  // -1: to the last strand
+};
+// The masses [first, second) of the range.
+std::pair<size_t, size_t> masses_of(const HairState& s, StrandRange r);
+
+void add_gravity(const HairState& s, const HairPhysics& p, Forces& f, StrandRange r = {});
 void add_springs(const HairState& s, const HairPhysics& p, Forces& f);
-void add_bending(const HairState& s, const HairPhysics& p, Forces& f);
-void add_air_friction(const HairState& s, const HairPhysics& p, Forces& f);
+void add_bending(const HairState& s, const HairPhysics& p, Forces& f, StrandRange r = {});
+void add_air_friction(const HairState& s, const HairPhysics& p, Forces& f, StrandRange r = {});
 
 // All of the above: f is resized and overwritten.
 void total_forces(const HairState& s, const HairPhysics& p, Forces& f);

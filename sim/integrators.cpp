@@ -21,8 +21,9 @@ void pin_roots(HairState& s, const StepInputs& in) {
 
 // The paper's scalp response (velocity zeroed, its forces added to f), for
 // every integrator, before it moves the masses.
+bool paper_contact_applies(const StepInputs& in) { return in.scalp && in.response == ContactResponse::paper; }
 int paper_contact(HairState& s, const StepInputs& in, std::vector<Vec3>& f) {
-  if (!in.scalp || in.response != ContactResponse::paper) return 0;
+  if (!paper_contact_applies(in)) return 0;
   return paper_scalp_response(s, *in.physics, *in.scalp, in.pose0, f);
 }
 
@@ -139,12 +140,18 @@ StepStats implicit_euler_step(HairState& s, const StepInputs& in, StepScratch& w
 }
 
 // External forces of the position-based integrators: gravity, air and
-// bending (the springs are their constraints).
+// bending (the springs are their constraints), on the strands of r; f is
+// sized by the caller.
+void external_forces(const HairState& s, const HairPhysics& p, std::vector<Vec3>& f, StrandRange r) {
+  const auto [begin, end] = masses_of(s, r);
+  std::fill(f.begin() + std::ptrdiff_t(begin), f.begin() + std::ptrdiff_t(end), Vec3::Zero());
+  add_gravity(s, p, f, r);
+  add_air_friction(s, p, f, r);
+  add_bending(s, p, f, r);
+}
 void external_forces(const HairState& s, const HairPhysics& p, std::vector<Vec3>& f) {
-  f.assign(s.x.size(), Vec3::Zero());
-  add_gravity(s, p, f);
-  add_air_friction(s, p, f);
-  add_bending(s, p, f);
+  f.resize(s.x.size());
+  external_forces(s, p, f, {});
 }
 
 StepStats xpbd_step(HairState& s, const StepInputs& in, StepScratch& w) {
@@ -194,6 +201,9 @@ int ftl_strands(HairState& s, const StepInputs& in, StepScratch& w, int first, i
   const double dt = in.dt;
   const size_t n = size_t(s.masses_per_strand);
   std::vector<Vec3>& predicted = w.predicted;
+  // The forces here, on the thread that uses them (unless the paper's
+  // contact response, a pass over every mass, has already added to them).
+  if (!paper_contact_applies(in)) external_forces(s, p, w.f, {first, count});
   for (int k = first; k < first + count; ++k) {
     const size_t base = size_t(k) * n;
     for (size_t i = base; i < base + n; ++i) w.x_prev[i] = s.x[i];
@@ -238,8 +248,11 @@ int ftl_strands(HairState& s, const StepInputs& in, StepScratch& w, int first, i
 
 StepStats ftl_step(HairState& s, const StepInputs& in, StepScratch& w) {
   StepStats st;
-  external_forces(s, *in.physics, w.f);
-  st.scalp_contacts = paper_contact(s, in, w.f);
+  w.f.resize(s.x.size());
+  if (paper_contact_applies(in)) {  // else each block computes its own forces
+    external_forces(s, *in.physics, w.f);
+    st.scalp_contacts = paper_contact(s, in, w.f);
+  }
   w.x_prev.resize(s.x.size());
   w.predicted.resize(s.x.size());
   const ScalpContact::StepPoses poses(in.pose0, in.pose1), end_poses(in.pose1, in.pose1);
