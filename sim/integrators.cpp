@@ -224,15 +224,17 @@ int ftl_strands(HairState& s, const StepInputs& in, StepScratch& w, int first, i
       const size_t i = size_t(k) * n + m;
       s.x[i] = restore(i);
       // A mass whose whole move, from where it was to where the length puts
-      // it, meets no scalp stays outside (its move is one query). Otherwise:
-      // contact inside the sweep, on the prediction before its length is
-      // restored, so the chain stays at rest length; then, as the length
-      // constraint can swing the mass through the surface, the segment from
-      // its parent is checked too (at the end pose) and the mass moved out
-      // along the normal by its depth.
+      // it, meets no scalp stays outside (its move is one query). Otherwise
+      // contact inside the sweep: the prediction goes back to where that
+      // move met the scalp and the length is restored towards it, so the
+      // chain stays at rest length; then, as the length constraint can swing
+      // the mass through the surface, the segment from its parent is checked
+      // too (at the end pose) and the mass moved out along the normal by its
+      // depth.
       Vec3 surface, normal;
       if (!collide || !in.scalp->reached(poses, w.x_prev[i], s.x[i], surface, normal)) continue;
-      if (push_out_of_scalp(*in.scalp, poses, p, w.x_prev[i], predicted[i], nullptr)) ++contacts;
+      ++contacts;
+      put_outside(surface, normal, predicted[i]);
       s.x[i] = restore(i);
       push_out_of_scalp(*in.scalp, end_poses, p, s.x[i - 1], s.x[i], nullptr, true);
     }

@@ -85,12 +85,16 @@ int paper_scalp_response(HairState& s, const HairPhysics& p, const ScalpContact&
   return contacts;
 }
 
+void put_outside(const Eigen::Vector3d& surface, const Eigen::Vector3d& n, Eigen::Vector3d& x, bool along_normal) {
+  const double height = (x - surface).dot(n);
+  if (height < kSkin_m) x = along_normal ? Eigen::Vector3d(x + (kSkin_m - height) * n) : Eigen::Vector3d(surface + kSkin_m * n);
+}
+
 bool push_out_of_scalp(const ScalpContact& scalp, const ScalpContact::StepPoses& poses, const HairPhysics& p,
                        const Eigen::Vector3d& x0, Eigen::Vector3d& x, Eigen::Vector3d* v, bool along_normal) {
   Eigen::Vector3d surface, n;
   if (!scalp.reached(poses, x0, x, surface, n)) return false;
-  const double height = (x - surface).dot(n);
-  if (height < kSkin_m) x = along_normal ? Eigen::Vector3d(x + (kSkin_m - height) * n) : Eigen::Vector3d(surface + kSkin_m * n);
+  put_outside(surface, n, x, along_normal);
   if (!v) return true;
   const double vn = v->dot(n);
   if (vn < 0) {

@@ -59,6 +59,11 @@ int paper_scalp_response(HairState& s, const HairPhysics& p, const ScalpContact&
 // a margin), so a resting mass is not left exactly on it.
 inline constexpr double kSkin_m = 0.0005;
 
+// x behind a contact (surface point and outward normal n, world frame), or
+// closer to it than the skin, goes back to the contact point plus the skin,
+// or with along_normal = true out along n by its depth.
+void put_outside(const Eigen::Vector3d& surface, const Eigen::Vector3d& n, Eigen::Vector3d& x, bool along_normal = false);
+
 // The projection response for one mass that moved from x0 to x: on contact,
 // if x ended behind the surface it goes back to the contact point (plus the
 // skin), or with along_normal = true it moves out along the contact's
