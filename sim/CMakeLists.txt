@@ -2,6 +2,7 @@
 add_library(hairlod_sim STATIC
   bench_stability.cpp
   bench_table1.cpp
+  cluster_surface.cpp
   forces.cpp
   grow_skeletons.cpp
   hair_contact.cpp
@@ -13,10 +14,11 @@ add_library(hairlod_sim STATIC
   scalp_contact.cpp
   scene.cpp
   stability_command.cpp
+  strip_surface.cpp
   table1_command.cpp
 )
 target_include_directories(hairlod_sim PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(hairlod_sim PUBLIC hairlod_core hairlod_render CLI11::CLI11 nlohmann_json::nlohmann_json PRIVATE hairlod_warnings OpenMP::OpenMP_CXX)
+target_link_libraries(hairlod_sim PUBLIC hairlod_core hairlod_render CLI11::CLI11 nlohmann_json::nlohmann_json PRIVATE hairlod_warnings OpenMP::OpenMP_CXX OpenMeshCore)
 
 add_executable(hairsim main.cpp)
 target_link_libraries(hairsim PRIVATE hairlod_sim CLI11::CLI11 hairlod_warnings)

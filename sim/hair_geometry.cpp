@@ -1,5 +1,7 @@
 #include "sim/hair_geometry.h"
 
+#include "gl/hair_textures.h"
+
 namespace hairlod {
 
 GlPrimitive strand_lines_primitive(const std::vector<Eigen::Vector3f>& x, int n) {
@@ -16,6 +18,21 @@ GlPrimitive strand_lines_primitive(const std::vector<Eigen::Vector3f>& x, int n)
   GlPrimitive p = b.finish(std::move(idx));
   const float brown[4] = {0.35f, 0.2f, 0.1f, 1.f};
   std::copy(brown, brown + 4, p.colour);
+  return p;
+}
+
+GlPrimitive surface_primitive(const HairSurface& s, const std::string& name) {
+  PrimitiveBuilder b(name, GlMode::triangles);
+  b.attribute("POSITION", 3).attribute("NORMAL", 3).attribute("TANGENT", 4).attribute("TEXCOORD_0", 2);
+  for (size_t i = 0; i < s.vertices(); ++i) {
+    const Eigen::Vector3f &x = s.position[i], &n = s.normal[i];
+    const Eigen::Vector4f& t = s.tangent[i];
+    b.vertex({x.x(), x.y(), x.z(), n.x(), n.y(), n.z(), t.x(), t.y(), t.z(), t.w(), s.uv[i].x(), s.uv[i].y()});
+  }
+  GlPrimitive p = b.finish(s.triangles);
+  static const HairTextures textures = make_hair_textures();
+  p.base_colour_texture = textures.base_colour;
+  p.normal_texture = textures.normal;
   return p;
 }
 

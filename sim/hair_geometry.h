@@ -7,9 +7,15 @@
 #include <vector>
 
 #include "gl/gl_buffers.h"
+#include "sim/hair_surface.h"
 
 namespace hairlod {
 
 GlPrimitive strand_lines_primitive(const std::vector<Eigen::Vector3f>& positions, int masses_per_strand);
+
+// A cluster's or a strip's surface as textured triangles: POSITION, NORMAL,
+// TANGENT, TEXCOORD_0, with the generated hair texture (about 30 strands
+// across, alpha between them) and its normal map for bump mapping.
+GlPrimitive surface_primitive(const HairSurface& surface, const std::string& name);
 
 }  // namespace hairlod
