@@ -9,6 +9,7 @@ add_library(hairlod_sim STATIC
   hair_geometry.cpp
   head_motion.cpp
   integrators.cpp
+  lod_select.cpp
   run_command.cpp
   run_scene.cpp
   scalp_contact.cpp
