@@ -5,6 +5,7 @@ add_library(hairlod_sim STATIC
   cluster_surface.cpp
   forces.cpp
   grow_skeletons.cpp
+  guide_interpolation.cpp
   hair_contact.cpp
   hair_geometry.cpp
   head_motion.cpp

@@ -26,6 +26,7 @@ add_executable(hairlod_tests
   scalp_tools/test_package.cpp
   scalp_tools/test_preprocess_heads.cpp
   scalp_tools/test_root_uniformity.cpp
+  sim/test_guide_interpolation.cpp
   sim/test_hair_surface.cpp
   sim/test_head_motion.cpp
   sim/test_integrators.cpp
