@@ -33,6 +33,16 @@ GuideTies tie_to_guides(const std::vector<Eigen::Vector3f>& guide_roots, int gui
     std::array<int, 3> best{-1, -1, -1};
     std::array<float, 3> d2{std::numeric_limits<float>::infinity(), std::numeric_limits<float>::infinity(),
                             std::numeric_limits<float>::infinity()};
+    const auto consider = [&](int g) {  // keeps the three nearest, nearest first
+      const float d = (guide_roots[size_t(g)] - r).squaredNorm();
+      if (std::find(best.begin(), best.end(), g) != best.end()) return;  // seen (hash collisions)
+      for (int k = 0; k < 3; ++k)
+        if (d < d2[size_t(k)]) {
+          for (int m = 2; m > k; --m) d2[size_t(m)] = d2[size_t(m - 1)], best[size_t(m)] = best[size_t(m - 1)];
+          d2[size_t(k)] = d, best[size_t(k)] = g;
+          return;
+        }
+    };
     const Eigen::Vector3i c = cell(r);
     // Rings of cells outwards until the third nearest is nearer than the
     // ring's inner distance.
@@ -44,18 +54,11 @@ GuideTies tie_to_guides(const std::vector<Eigen::Vector3f>& guide_roots, int gui
             if (std::max({std::abs(dx), std::abs(dy), std::abs(dz)}) != ring) continue;  // the ring's shell only
             const auto it = grid.find(key(c + Eigen::Vector3i(dx, dy, dz)));
             if (it == grid.end()) continue;
-            for (const int g : it->second) {
-              const float d = (guide_roots[size_t(g)] - r).squaredNorm();
-              if (std::find(best.begin(), best.end(), g) != best.end()) continue;  // hash collisions
-              for (int k = 0; k < 3; ++k)
-                if (d < d2[size_t(k)]) {
-                  for (int m = 2; m > k; --m) d2[size_t(m)] = d2[size_t(m - 1)], best[size_t(m)] = best[size_t(m - 1)];
-                  d2[size_t(k)] = d, best[size_t(k)] = g;
-                  break;
-                }
-            }
+            for (const int g : it->second) consider(g);
           }
     }
+    if (best[2] < 0)  // far outside the guides' box (or fewer than three guides): every guide
+      for (int g = 0; g < int(guide_roots.size()); ++g) consider(g);
     for (int k = 1; k < 3; ++k)
       if (best[size_t(k)] < 0) best[size_t(k)] = best[0], d2[size_t(k)] = d2[0];
     // Inverse distance weights; on a guide's root that guide alone.

@@ -80,11 +80,13 @@ TEST(GuideInterpolation, ARenderStrandOnAGuideRootIsThatGuide) {
 
 TEST(GuideInterpolation, TiesAreTheThreeNearestGuidesAndRootsFollowTheHead) {
   const std::vector<Vector3f> guide_roots = roots_on_cap(500, 2), render_roots = roots_on_cap(2000, 3);
-  const GuideTies t = tie_to_guides(guide_roots, 80, render_roots, 20);
-  ASSERT_EQ(t.strands(), render_roots.size());
-  for (size_t r = 0; r < render_roots.size(); ++r) {
+  std::vector<Vector3f> render = render_roots;
+  render.push_back({0, 5, 0});  // 5 m away, far outside the guides' box
+  const GuideTies t = tie_to_guides(guide_roots, 80, render, 20);
+  ASSERT_EQ(t.strands(), render.size());
+  for (size_t r = 0; r < render.size(); ++r) {
     std::vector<std::pair<float, int>> all;
-    for (int g = 0; g < int(guide_roots.size()); ++g) all.push_back({(guide_roots[size_t(g)] - render_roots[r]).squaredNorm(), g});
+    for (int g = 0; g < int(guide_roots.size()); ++g) all.push_back({(guide_roots[size_t(g)] - render[r]).squaredNorm(), g});
     std::partial_sort(all.begin(), all.begin() + 3, all.end());
     for (int k = 0; k < 3; ++k) ASSERT_EQ(t.guide[r][size_t(k)], all[size_t(k)].second) << "render strand " << r;
     ASSERT_NEAR(t.weight[r][0] + t.weight[r][1] + t.weight[r][2], 1, 1e-5);
