@@ -87,7 +87,7 @@ Table1Row run_row(const Package& pkg, const Table1Params& prm, int workload, int
   };
   // Ours on one thread and on row.threads, frame after frame in turn, so
   // both meet the same machine; the two must give the same positions.
-  HairState one = s;
+  HairState one = row.threads > 1 ? s : HairState{};
   StepScratch scratch, scratch_one;
   std::vector<double> ms, ms_one;
   for (int f = 0; f < row.frames; ++f) {
@@ -112,7 +112,7 @@ Table1Row run_row(const Package& pkg, const Table1Params& prm, int workload, int
 }  // namespace
 
 int table1_threads(const Table1Params& p) {
-  return p.threads > 0 ? p.threads : hardware_threads();
+  return resolve_threads(p.threads);
 }
 
 std::vector<Table1Row> run_table1(const Package& pkg, const Table1Params& prm, const Table1Progress& progress) {

@@ -9,14 +9,15 @@ namespace {
 
 using Vec3 = Eigen::Vector3d;
 
-// Roots at pose1; their velocity is their motion over the step.
+// Strand k's root at pose1; its velocity is its motion over the step.
+void pin_root(HairState& s, const StepInputs& in, size_t k) {
+  const size_t i = k * size_t(s.masses_per_strand);
+  const Vec3 x1 = in.pose1 * s.root_head[k];
+  s.v[i] = (x1 - s.x[i]) / in.dt;
+  s.x[i] = x1;
+}
 void pin_roots(HairState& s, const StepInputs& in) {
-  const size_t n = size_t(s.masses_per_strand);
-  for (size_t k = 0; k < s.root_head.size(); ++k) {
-    const Vec3 x1 = in.pose1 * s.root_head[k];
-    s.v[k * n] = (x1 - s.x[k * n]) / in.dt;
-    s.x[k * n] = x1;
-  }
+  for (size_t k = 0; k < s.root_head.size(); ++k) pin_root(s, in, k);
 }
 
 // The paper's scalp response (velocity zeroed, its forces added to f), for
@@ -208,9 +209,8 @@ int ftl_strands(HairState& s, const StepInputs& in, StepScratch& w, int first, i
     const size_t base = size_t(k) * n;
     for (size_t i = base; i < base + n; ++i) w.x_prev[i] = s.x[i];
     for (size_t i = base + 1; i < base + n; ++i) predicted[i] = s.x[i] + dt * s.v[i] + dt * dt / s.mass_kg * w.f[i];
-    const Vec3 root = in.pose1 * s.root_head[size_t(k)];
-    s.v[base] = (root - s.x[base]) / dt;  // as pin_roots
-    s.x[base] = predicted[base] = root;
+    pin_root(s, in, size_t(k));
+    predicted[base] = s.x[base];
   }
   const auto restore = [&](size_t i) {  // at rest length from the parent, towards the prediction
     const Vec3 d = predicted[i] - s.x[i - 1];

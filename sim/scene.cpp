@@ -381,7 +381,7 @@ Scene parse_scene(const json& j, const std::filesystem::path& base_dir, const st
 }
 
 int scene_threads(const Scene& s) {
-  return s.threads > 0 ? s.threads : hardware_threads();
+  return resolve_threads(s.threads);
 }
 
 Scene read_scene(const std::filesystem::path& file) {

@@ -17,4 +17,7 @@ inline std::string cpu_model() {
 
 inline int hardware_threads() { return std::max(1, int(std::thread::hardware_concurrency())); }
 
+// A thread count as the options give it: 0 (or less) means every hardware thread.
+inline int resolve_threads(int threads) { return threads > 0 ? threads : hardware_threads(); }
+
 }  // namespace hairlod
