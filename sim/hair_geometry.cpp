@@ -16,8 +16,10 @@ GlPrimitive strand_lines_primitive(const std::vector<Eigen::Vector3f>& x, int n)
     if (!last) idx.push_back(uint32_t(i)), idx.push_back(uint32_t(i + 1));
   }
   GlPrimitive p = b.finish(std::move(idx));
-  const float brown[4] = {0.35f, 0.2f, 0.1f, 1.f};
-  std::copy(brown, brown + 4, p.colour);
+  // The hair textures' colour, so a segment keeps its colour when its level changes.
+  const HairTextureParams hair;
+  std::copy(hair.colour, hair.colour + 3, p.colour);
+  p.colour[3] = 1.f;
   return p;
 }
 
@@ -31,6 +33,7 @@ GlPrimitive surface_primitive(const HairSurface& s, const std::string& name) {
   }
   GlPrimitive p = b.finish(s.triangles);
   static const HairTextures textures = make_hair_textures();
+  std::fill(p.colour, p.colour + 4, 1.f);  // the texture carries the colour
   p.base_colour_texture = textures.base_colour;
   p.normal_texture = textures.normal;
   return p;

@@ -12,7 +12,11 @@
 #include "io/write_png.h"
 #include "render/offscreen_gl.h"
 #include "render/render_scene.h"
+#include "geometry/triangle_quality.h"
+#include "sim/grow_skeletons.h"
 #include "sim/hair_geometry.h"
+#include "sim/hair_view.h"
+#include "sim/lod_geometry.h"
 #include "sim/run_scene.h"
 
 namespace hairlod {
@@ -55,7 +59,9 @@ void add_run_command(CLI::App& app) {
       "Simulate a scene (JSON: package, hair, motion, wind, time, integrator, forces, collision,\n"
       "outputs; unknown keys are errors). Writes DIR/frames.bin (float32 x y z of every mass, frame\n"
       "after frame), DIR/frames.json (the index: frames, times, head poses, contacts, timings),\n"
-      "DIR/scene.json (the effective scene) and DIR/frame_NNNN.png for the scene's render_frames.");
+      "DIR/scene.json (the effective scene) and DIR/frame_NNNN.png for the scene's render_frames:\n"
+      "the hair drawn at the level the scene's render section picks (by camera distance, or fixed),\n"
+      "from its camera keys or framed from the side.");
   cmd->add_option("--scene", o->scene, "Scene file (JSON)")->required();
   cmd->add_option("--out", o->out, "Output folder")->required();
   cmd->callback([o] {
@@ -71,24 +77,47 @@ void add_run_command(CLI::App& app) {
                         {"scalp_contacts", f.scalp_contacts}, {"hair_pairs", f.hair_pairs}});
       bin.append(reinterpret_cast<const char*>(f.positions.data()), f.positions.size() * sizeof(Eigen::Vector3f));
     }
-    // Renders of the chosen frames: the posed head and scalp, the strands as lines.
+    // Renders of the chosen frames: the posed head and scalp, the hair at its level of detail.
     const auto render_start = std::chrono::steady_clock::now();
     int rendered = 0;
+    nlohmann::json renders = nlohmann::json::array();
     if (!scene.outputs.render_frames.empty()) {
       const OffscreenGl gl;
-      RenderRequest req;
-      req.view = View::side;
-      req.width = scene.outputs.render_size[0], req.height = scene.outputs.render_size[1];
+      OffscreenRenderer renderer;
+      const int per_segment = scene.hair.representation == Representation::clusters ? 3 : 1;
+      const LodGeometry lod(r.masses_per_strand, per_segment,
+                            lod_style_for(surface_area(r.package.scalp), r.strands / per_segment));
+      const Eigen::Vector3f centre_head = drape_centre(r.package.scalp).cast<float>();
+      std::vector<HairLevel> levels;
       for (const RunFrame& f : r.kept) {
         if (std::find(scene.outputs.render_frames.begin(), scene.outputs.render_frames.end(), f.index) ==
             scene.outputs.render_frames.end())
           continue;
-        const std::vector<GlPrimitive> prims = {triangle_mesh_primitive("head", posed(r.package.head, f.pose)),
-                                                triangle_mesh_primitive("scalp", posed(r.package.scalp, f.pose)),
-                                                strand_lines_primitive(f.positions, r.masses_per_strand)};
+        std::vector<GlPrimitive> prims = {triangle_mesh_primitive("head", posed(r.package.head, f.pose)),
+                                          triangle_mesh_primitive("scalp", posed(r.package.scalp, f.pose))};
+        RenderRequest req;
+        req.view = View::side;
+        req.width = scene.outputs.render_size[0], req.height = scene.outputs.render_size[1];
+        req.kajiya_kay = scene.render.kajiya_kay;
+        req.camera = scene_camera(scene.render, f.t_s);
+        if (!req.camera) req.camera = framing_camera(prims, req.view);
+        std::vector<Eigen::Vector3f> roots;
+        for (size_t i = 0; i < f.positions.size(); i += size_t(r.masses_per_strand * per_segment))
+          roots.push_back(f.positions[i]);
+        choose_levels(scene.render, req.camera->eye, roots, levels);
+        const auto build_start = std::chrono::steady_clock::now();
+        LodCounts counts;
+        for (GlPrimitive& p : lod.build(f.positions, levels, (f.pose.cast<float>() * centre_head), &counts))
+          prims.push_back(std::move(p));
+        const double build_ms = 1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - build_start).count();
         char name[32];
         std::snprintf(name, sizeof name, "frame_%04d.png", f.index);
-        write_file_atomically(dir / name, png_bytes(render_scene(prims, req)));
+        write_file_atomically(dir / name, png_bytes(renderer.render(prims, req)));
+        renders.push_back({{"index", f.index}, {"file", name},
+                           {"camera_distance_m", (req.camera->eye - req.camera->target).norm()},
+                           {"segments", {{"strands", counts.strands}, {"clusters", counts.clusters}, {"strips", counts.strips}}},
+                           {"vertices", counts.vertices}, {"triangles", counts.triangles}, {"lines", counts.lines},
+                           {"build_ms", build_ms}});
         ++rendered;
       }
     }
@@ -96,7 +125,7 @@ void add_run_command(CLI::App& app) {
     const nlohmann::json index = {
         {"format", "frames.bin: float32 x y z per mass, masses in strand order, frames in this order"},
         {"strands", r.strands}, {"masses_per_strand", r.masses_per_strand}, {"frame_s", scene.time.frame_s},
-        {"frames_simulated", r.frames}, {"max_stretch", r.max_stretch}, {"frames", frames},
+        {"frames_simulated", r.frames}, {"max_stretch", r.max_stretch}, {"frames", frames}, {"renders", renders},
         {"timings_s", {{"open", r.timings.open_s}, {"grow", r.timings.grow_s}, {"settle", r.timings.settle_s},
                        {"simulate", r.timings.simulate_s}, {"render", render_s},
                        {"ms_per_frame", 1e3 * r.timings.simulate_s / r.frames}, {"max_frame_ms", r.timings.max_frame_ms}}},

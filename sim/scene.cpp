@@ -39,6 +39,7 @@ constexpr std::string_view kIntegratorNames[] = {"paper", "verlet", "implicit_eu
 constexpr std::string_view kContactModelNames[] = {"paper", "projection"};
 constexpr std::string_view kScalpCollisionNames[] = {"none", "paper_exhaustive", "paper_binary_search",
                                                      "bvh",  "sdf_grid",         "swept"};
+constexpr std::string_view kLevelChoiceNames[] = {"by_distance", "strands", "clusters", "strips"};
 constexpr std::string_view kHairCollisionNames[] = {"none", "paper_exhaustive", "paper_strand_boxes", "uniform_grid"};
 
 static_assert(in_order(kAllRepresentations) && std::size(kRepresentationNames) == std::size(kAllRepresentations));
@@ -46,6 +47,7 @@ static_assert(in_order(kAllMotionPresets) && std::size(kMotionPresetNames) == st
 static_assert(in_order(kAllIntegrators) && std::size(kIntegratorNames) == std::size(kAllIntegrators));
 static_assert(in_order(kAllContactModels) && std::size(kContactModelNames) == std::size(kAllContactModels));
 static_assert(in_order(kAllScalpCollisions) && std::size(kScalpCollisionNames) == std::size(kAllScalpCollisions));
+static_assert(in_order(kAllLevelChoices) && std::size(kLevelChoiceNames) == std::size(kAllLevelChoices));
 static_assert(in_order(kAllHairCollisions) && std::size(kHairCollisionNames) == std::size(kAllHairCollisions));
 
 // The scene's spelling of integrators/integrator_name, checked against kIntegratorNames.
@@ -58,6 +60,7 @@ std::string_view motion_preset_name(MotionPreset v) { return kMotionPresetNames[
 std::string_view contact_model_name(ContactModel v) { return kContactModelNames[static_cast<int>(v)]; }
 std::string_view scalp_collision_name(ScalpCollision v) { return kScalpCollisionNames[static_cast<int>(v)]; }
 std::string_view collision_surface_name(CollisionSurface v) { return v == CollisionSurface::head ? "head" : "scalp"; }
+std::string_view level_choice_name(LevelChoice v) { return kLevelChoiceNames[static_cast<int>(v)]; }
 std::string_view hair_collision_name(HairCollision v) { return kHairCollisionNames[static_cast<int>(v)]; }
 
 std::optional<Representation> parse_representation(std::string_view text) {
@@ -331,6 +334,40 @@ void read_outputs(const Section& top, OutputsSpec& outputs) {
   }
 }
 
+void read_render(const Section& top, RenderSpec& r) {
+  const Section s = top.section("render", {"level", "clusters_from_m", "strips_from_m", "hysteresis", "kajiya_kay",
+                                           "fov_deg", "camera"});
+  s.read("level", r.level, kAllLevelChoices, level_choice_name);
+  s.read("clusters_from_m", r.clusters_from_m, kPositive);
+  s.read("strips_from_m", r.strips_from_m, kPositive);
+  if (r.strips_from_m <= r.clusters_from_m)
+    s.error(quoted(s.full("strips_from_m")) + " = " + show(r.strips_from_m) + " must be more than " +
+            quoted(s.full("clusters_from_m")) + " = " + show(r.clusters_from_m));
+  s.read("hysteresis", r.hysteresis, Bounds{0.0, 0.5, false, true});
+  if (s.has("kajiya_kay")) {
+    if (!s.at("kajiya_kay").is_boolean())
+      s.error(quoted(s.full("kajiya_kay")) + " must be true or false, not " + describe_type(s.at("kajiya_kay")));
+    r.kajiya_kay = s.at("kajiya_kay").get<bool>();
+  }
+  s.read("fov_deg", r.fov_deg, Bounds{1.0, 150.0, true, true});
+  if (!s.has("camera")) return;
+  const std::string path = s.full("camera");
+  const json& list = s.array(s.at("camera"), path);
+  if (list.empty()) s.error(quoted(path) + " needs at least one key (or leave it out to frame the head)");
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const Section k(s.label(), list[i], path + "[" + std::to_string(i) + "]", {"t_s", "eye_m", "target_m"});
+    CameraKey key;
+    k.read("t_s", key.t_s, kNonNegative);
+    k.read("eye_m", key.eye_m);
+    k.read("target_m", key.target_m);
+    if ((key.eye_m - key.target_m).norm() < 1e-6) k.error(quoted(k.full("eye_m")) + " is on the target");
+    if (!r.camera.empty() && key.t_s <= r.camera.back().t_s)
+      k.error(quoted(k.full("t_s")) + " = " + show(key.t_s) + " must be after the previous key's " +
+              show(r.camera.back().t_s) + ": camera keys are sorted strictly by t_s");
+    r.camera.push_back(key);
+  }
+}
+
 json vec3_json(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
 
 json motion_json(const MotionSpec& m) {
@@ -345,12 +382,23 @@ json motion_json(const MotionSpec& m) {
   return {{"keyframes", keyframes}};
 }
 
+json render_json(const RenderSpec& r) {
+  json camera = json::array();
+  for (const CameraKey& k : r.camera)
+    camera.push_back({{"t_s", k.t_s}, {"eye_m", vec3_json(k.eye_m)}, {"target_m", vec3_json(k.target_m)}});
+  json out = {{"level", level_choice_name(r.level)}, {"clusters_from_m", r.clusters_from_m},
+              {"strips_from_m", r.strips_from_m},    {"hysteresis", r.hysteresis},
+              {"kajiya_kay", r.kajiya_kay},          {"fov_deg", r.fov_deg}};
+  if (!camera.empty()) out["camera"] = camera;
+  return out;
+}
+
 }  // namespace
 
 Scene parse_scene(const json& j, const std::filesystem::path& base_dir, const std::string& file_label) {
   const Section top(file_label, j, "",
                     {"package", "hair", "motion", "wind", "time", "integrator", "forces", "collision", "outputs",
-                     "threads"});
+                     "render", "threads"});
   Scene scene;
   if (!top.has("package")) top.error("missing required key \"package\" (the scalp_tools preprocess output folder)");
   const json& package = top.at("package");
@@ -376,6 +424,7 @@ Scene parse_scene(const json& j, const std::filesystem::path& base_dir, const st
   collision.read("hair_tolerance_m", scene.collision.hair_tolerance_m, kPositive);
   collision.read("shell_thickness_m", scene.collision.shell_thickness_m, kPositive);
   read_outputs(top, scene.outputs);
+  read_render(top, scene.render);
   top.read("threads", scene.threads, IntRange{0, 1024});
   return scene;
 }
@@ -436,6 +485,7 @@ json scene_to_json(const Scene& s) {
        {{"frames_every", s.outputs.frames_every},
         {"render_frames", s.outputs.render_frames},
         {"render_size", s.outputs.render_size}}},
+      {"render", render_json(s.render)},
       {"threads", s.threads},
   };
 }

@@ -135,6 +135,33 @@ struct OutputsSpec {
   bool operator==(const OutputsSpec&) const = default;
 };
 
+// How the hair is drawn in renders and the viewer: its level of detail
+// (sim/lod_select.h, sim/lod_geometry.h), the strands' highlight and the
+// camera. With camera keys the camera moves linearly between them (held
+// before the first and after the last); without, it frames the head from
+// the side.
+enum class LevelChoice { by_distance, strands, clusters, strips };
+inline constexpr LevelChoice kAllLevelChoices[] = {LevelChoice::by_distance, LevelChoice::strands,
+                                                   LevelChoice::clusters, LevelChoice::strips};
+std::string_view level_choice_name(LevelChoice v);  // "by_distance", "strands", "clusters", "strips"
+
+struct CameraKey {
+  double t_s = 0.0;
+  Eigen::Vector3d eye_m = Eigen::Vector3d(0, 0, 1), target_m = Eigen::Vector3d::Zero();  // world frame
+  bool operator==(const CameraKey&) const = default;
+};
+
+struct RenderSpec {
+  LevelChoice level = LevelChoice::by_distance;
+  double clusters_from_m = 1.5;  // > 0: camera to a segment's root
+  double strips_from_m = 4.0;    // > clusters_from_m
+  double hysteresis = 0.1;       // [0, 0.5)
+  bool kajiya_kay = true;
+  double fov_deg = 30.0;         // (1, 150)
+  std::vector<CameraKey> camera;  // sorted strictly by t_s
+  bool operator==(const RenderSpec&) const = default;
+};
+
 struct Scene {
   std::filesystem::path package;  // absolute: a scalp_tools preprocess output folder
   HairSpec hair;
@@ -145,6 +172,7 @@ struct Scene {
   ForcesSpec forces;
   CollisionSpec collision;
   OutputsSpec outputs;
+  RenderSpec render;
   int threads = 0;  // 0 .. 1024 strands stepped in parallel (0: every core); the frames do not depend on it
   bool operator==(const Scene&) const = default;
 };

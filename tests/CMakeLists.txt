@@ -30,6 +30,7 @@ add_executable(hairlod_tests
   sim/test_hair_surface.cpp
   sim/test_head_motion.cpp
   sim/test_integrators.cpp
+  sim/test_lod_geometry.cpp
   sim/test_lod_select.cpp
   sim/test_run_scene.cpp
   sim/test_scene.cpp

@@ -7,6 +7,7 @@
                                              queries/s against disagreement rate; tunnelled share
   plot.py stability SUMMARY.json MAP.png ACCURACY.png
                                              stable/unstable map per integrator; error against cost
+  plot.py lod PLAN.json OUT.png              LOD plan: image error against cost per camera sample
 """
 import json
 import sys
@@ -240,9 +241,39 @@ def stability(summary_path, map_path, accuracy_path):
     stability_accuracy(s, accuracy_path)
 
 
+LEVEL_STYLE = {"strands": dict(color="#8e5b2b", marker="o"), "clusters": dict(color="#2471a3", marker="s"),
+               "strips": dict(color="#17a589", marker="^")}
+
+
+def lod(plan_path, out_path):
+    p = json.load(open(plan_path))
+    samples, cands = p["samples"], p["candidates"]
+    fig, axes = plt.subplots(1, len(samples), figsize=(4.2 * len(samples), 4.2), squeeze=False, sharey=True)
+    for ax, s in zip(axes[0], samples):
+        for level, style in LEVEL_STYLE.items():
+            pts = [(c["cost_ms"], 100 * s["whole_error"][i], c["guides"]) for i, c in enumerate(cands) if c["level"] == level]
+            ax.plot([x for x, _, _ in pts], [y for _, y, _ in pts], ls="-", lw=0.8, label=level, **style)
+            for x, y, g in pts:
+                ax.annotate(str(g), (x, y), textcoords="offset points", xytext=(4, 3), fontsize=7, color=style["color"])
+        ax.plot([s["plan_cost_ms"]], [100 * s["plan_error"]], marker="*", ms=16, color="#c0392b", ls="none",
+                label="plan (regions mixed)")
+        ax.axhline(100 * p["budget"], color="#c0392b", ls=":", lw=1, label="budget")
+        ax.set_xscale("log")
+        ax.set_title("camera %.2f m (frame %d)\nplan saves %.0f %%" % (s["camera_distance_m"], s["frame"], 100 * s["saved"]),
+                     fontsize=9)
+        ax.set_xlabel("cost: simulation + geometry, ms per frame")
+        ax.grid(alpha=0.3)
+    axes[0][0].set_ylabel("image error against all %d strands, %%" % p["reference_strands"])
+    axes[0][0].legend(fontsize=7, loc="upper right")
+    fig.suptitle("Level of detail: cost against image error, one point per level and simulated skeleton count "
+                 "(labels); referee: the all-strands render", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(out_path, dpi=110)
+
+
 def main(argv):
     commands = {"roots-study": (roots_study, 2), "quality": (quality, 2), "collision": (collision, 3),
-                "stability": (stability, 3)}
+                "stability": (stability, 3), "lod": (lod, 2)}
     if len(argv) < 2 or argv[1] not in commands or len(argv) != 2 + commands[argv[1]][1]:
         print(__doc__, file=sys.stderr)
         return 2

@@ -159,12 +159,41 @@ set_tests_properties(cli.bad_compare_collision.missing PROPERTIES ENVIRONMENT "E
 
 # hairsim: a small scene run (frames, index, a render), bad scenes, the two
 # benchmarks in their quick forms.
-foreach(scene small bad_key no_package)
+foreach(scene small lod bad_key no_package)
   configure_file(${CMAKE_CURRENT_SOURCE_DIR}/cli/scenes/${scene}.json.in ${PKG}/scenes/${scene}.json @ONLY)
 endforeach()
 cli_test(hairsim.run_small 0 "20 strands x 40 masses, 15 frames.*1 renders" 60
          ${HAIRSIM} run --scene ${PKG}/scenes/small.json --out ${PKG}/run_small)
 set_tests_properties(cli.hairsim.run_small PROPERTIES FIXTURES_REQUIRED synthetic_package)
+# Levels of detail: renders of a run at its levels, the plan, guides, the viewer under Xvfb.
+cli_test(hairsim.run_lod 0 "60 strands x 30 masses, 15 frames.*2 renders" 60
+         ${HAIRSIM} run --scene ${PKG}/scenes/lod.json --out ${PKG}/run_lod)
+set_tests_properties(cli.hairsim.run_lod PROPERTIES FIXTURES_REQUIRED synthetic_package)
+cli_test(hairsim.plan_small 0 "wrote .*plan.json" 240
+         ${HAIRSIM} plan --scene ${PKG}/scenes/lod.json --out ${PKG}/plan --samples 2 --regions 2
+         --divisors 1 --divisors 3 --divisors 10)
+set_tests_properties(cli.hairsim.plan_small PROPERTIES FIXTURES_REQUIRED synthetic_package FIXTURES_SETUP plan_small)
+add_test(NAME cli.hairsim.plan_small_holds COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_plan.py ${PKG}/plan)
+set_tests_properties(cli.hairsim.plan_small_holds PROPERTIES FIXTURES_REQUIRED plan_small)
+cli_test(hairsim.guides_small 0 "5000 render strands x 10 points from 20 guides.*draw" 60
+         ${HAIRSIM} guides --scene ${PKG}/scenes/lod.json --out ${PKG}/guides --guides 20 --render-strands 5000
+         --render-points 10)
+set_tests_properties(cli.hairsim.guides_small PROPERTIES FIXTURES_REQUIRED synthetic_package)
+cli_test(hairsim.guides_too_many 2 "fewer than the 10000000 render strands" 60
+         ${HAIRSIM} guides --scene ${PKG}/scenes/lod.json --out ${PKG}/guides_bad --render-strands 10000000)
+set_tests_properties(cli.hairsim.guides_too_many PROPERTIES FIXTURES_REQUIRED synthetic_package)
+cli_test(hairsim.view_xvfb 0 "llvmpipe|OpenGL|view" 120
+         xvfb-run -a -s "-screen 0 1024x768x24" ${HAIRSIM} view --scene ${PKG}/scenes/lod.json --frames 24
+         --zoom-to 7 --spin 40 --width 640 --height 480 --screenshot ${PKG}/view/shot.png --log ${PKG}/view/frames.jsonl)
+set_tests_properties(cli.hairsim.view_xvfb PROPERTIES FIXTURES_REQUIRED "synthetic_package;view_dir" FIXTURES_SETUP view_run)
+add_test(NAME cli.hairsim.view_dir COMMAND ${CMAKE_COMMAND} -E make_directory ${PKG}/view)
+set_tests_properties(cli.hairsim.view_dir PROPERTIES FIXTURES_SETUP view_dir)
+add_test(NAME cli.hairsim.view_screenshot COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_view.py
+         ${PKG}/view/frames.jsonl ${PKG}/view/shot.png 24)
+set_tests_properties(cli.hairsim.view_screenshot PROPERTIES FIXTURES_REQUIRED view_run)
+cli_test(hairsim.view_no_display 2 "no display" 20 env -u DISPLAY ${HAIRSIM} view --scene ${PKG}/scenes/lod.json)
+set_tests_properties(cli.hairsim.view_no_display PROPERTIES FIXTURES_REQUIRED synthetic_package)
+
 cli_test(hairsim.run_bad_key 2 "bad_key.json: unknown key \"forces.airfriction\"" 10
          ${HAIRSIM} run --scene ${PKG}/scenes/bad_key.json --out ${PKG}/run_bad_key)
 set_tests_properties(cli.hairsim.run_bad_key PROPERTIES ENVIRONMENT "EXPECT_ABSENT=${PKG}/run_bad_key")

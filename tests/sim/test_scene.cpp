@@ -38,6 +38,8 @@ Scene unusual_scene() {
   s.forces = {3.7, 2e-5, 0.1, 0.2, 0.3, ContactModel::projection, 0.45};
   s.collision = {ScalpCollision::sdf_grid, CollisionSurface::scalp, HairCollision::uniform_grid, 0.001, 0.003};
   s.outputs = {2, {0, 10, 45}, {640, 360}};
+  s.render = {LevelChoice::clusters, 0.75, 2.5, 0.2, false, 45.0,
+              {{0.0, {0.1, 0.2, 0.9}, {0, 0, 0}}, {1.5, {2, 1, 6}, {0, -0.05, 0}}}};
   s.threads = 3;
   return s;
 }
@@ -283,4 +285,21 @@ TEST(Scene, ReadSceneResolvesThePackageBesideTheFileAndNamesTheFileInErrors) {
   EXPECT_THROW(read_scene(dir / "missing.json"), Error);
   EXPECT_THROW(read_scene(dir), Error);
   std::filesystem::remove_all(dir);
+}
+
+TEST(Scene, RenderSectionIsChecked) {
+  auto with_render = [](json render) { return json{{"package", "p"}, {"render", std::move(render)}}; };
+  EXPECT_EQ(error_of(with_render({{"level", "strands"}})), "");
+  EXPECT_NE(error_of(with_render({{"level", "hair"}})).find("is not one of: by_distance, strands, clusters, strips"),
+            std::string::npos);
+  EXPECT_NE(error_of(with_render({{"clusters_from_m", 5.0}})).find("\"render.strips_from_m\" = 4.0 must be more than \"render.clusters_from_m\" = 5.0"),
+            std::string::npos);
+  EXPECT_NE(error_of(with_render({{"kajiya_kay", 1}})).find("must be true or false"), std::string::npos);
+  EXPECT_NE(error_of(with_render({{"hysteresis", 0.5}})).find("render.hysteresis"), std::string::npos);
+  const json key0 = {{"t_s", 1.0}, {"eye_m", {0, 0, 1}}}, key1 = {{"t_s", 0.5}, {"eye_m", {0, 0, 2}}};
+  EXPECT_NE(error_of(with_render({{"camera", {key0, key1}}})).find("camera keys are sorted strictly by t_s"),
+            std::string::npos);
+  EXPECT_NE(error_of(with_render({{"camera", {{{"eye_m", {0, 0, 0}}}}}})).find("is on the target"), std::string::npos);
+  EXPECT_NE(error_of(with_render({{"camera", json::array()}})).find("needs at least one key"), std::string::npos);
+  EXPECT_NE(error_of(with_render({{"levle", "strands"}})).find("did you mean \"render.level\""), std::string::npos);
 }

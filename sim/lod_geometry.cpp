@@ -1,0 +1,103 @@
+#include "sim/lod_geometry.h"
+
+#include <cmath>
+
+#include "sim/hair_geometry.h"
+
+namespace hairlod {
+namespace {
+
+using Vec3 = Eigen::Vector3f;
+
+// Appends `part` to `all`, its triangles renumbered.
+void append(HairSurface& all, const HairSurface& part) {
+  const auto base = uint32_t(all.vertices());
+  all.position.insert(all.position.end(), part.position.begin(), part.position.end());
+  all.normal.insert(all.normal.end(), part.normal.begin(), part.normal.end());
+  all.tangent.insert(all.tangent.end(), part.tangent.begin(), part.tangent.end());
+  all.uv.insert(all.uv.end(), part.uv.begin(), part.uv.end());
+  for (uint32_t t : part.triangles) all.triangles.push_back(base + t);
+}
+
+// A unit vector across the hair at node k: outward from `centre`, made
+// perpendicular to the tangent (any perpendicular when they are parallel).
+Vec3 outward_at(const Vec3* x, int masses, int k, const Vec3& centre, Vec3& tangent) {
+  const Vec3 d = k + 1 < masses ? Vec3(x[k + 1] - x[k]) : Vec3(x[k] - x[k - 1]);
+  tangent = d.norm() > 0 ? d.normalized() : Vec3::UnitY();
+  Vec3 o = x[k] - centre;
+  o -= tangent * tangent.dot(o);
+  if (o.norm() < 1e-9f) o = tangent.unitOrthogonal();
+  return o.normalized();
+}
+
+}  // namespace
+
+LodStyle lod_style_for(double scalp_area_m2, int segments) {
+  LodStyle s;
+  const double spacing = std::sqrt(scalp_area_m2 / std::max(1, segments));
+  s.cluster_radius_m = float(0.6 * spacing);
+  s.strip_width_m = float(1.5 * spacing);
+  return s;
+}
+
+void cluster_skeletons(const Vec3* x, int masses, const Vec3& centre, float radius, std::vector<Vec3>& a,
+                       std::vector<Vec3>& b, std::vector<Vec3>& c) {
+  a.resize(size_t(masses)), b.resize(size_t(masses)), c.resize(size_t(masses));
+  for (int k = 0; k < masses; ++k) {
+    Vec3 t;
+    const Vec3 o = outward_at(x, masses, k, centre, t), s = t.cross(o);
+    const float r = radius * (1.f - 0.5f * float(k) / float(std::max(1, masses - 1)));
+    a[size_t(k)] = x[k] + r * (-0.8660254f * s + 0.5f * o);  // left
+    b[size_t(k)] = x[k] + r * (0.8660254f * s + 0.5f * o);   // right
+    c[size_t(k)] = x[k] - r * o;                             // behind, towards the head
+  }
+}
+
+LodGeometry::LodGeometry(int masses, int skeletons_per_segment, const LodStyle& style)
+    : masses_(masses), per_segment_(skeletons_per_segment), style_(style),
+      strip_(make_strip_subdivision(masses, style.strip_levels)) {}
+
+std::vector<GlPrimitive> LodGeometry::build(const std::vector<Vec3>& x, const std::vector<HairLevel>& level,
+                                            const Vec3& centre, LodCounts* counts) const {
+  const size_t n = size_t(masses_), seg = n * size_t(per_segment_);
+  LodCounts k;
+  std::vector<Vec3> strand_points, a, b, c;
+  HairSurface clusters, strips;
+  for (size_t s = 0; s < level.size() && (s + 1) * seg <= x.size(); ++s) {
+    const Vec3* first = &x[s * seg];
+    switch (level[s]) {
+      case HairLevel::strands:
+        strand_points.insert(strand_points.end(), first, first + n);
+        ++k.strands;
+        break;
+      case HairLevel::clusters:
+        if (per_segment_ == 3) {
+          append(clusters, cluster_surface(first, first + n, first + 2 * n, masses_, style_.ring));
+        } else {
+          cluster_skeletons(first, masses_, centre, style_.cluster_radius_m, a, b, c);
+          append(clusters, cluster_surface(a.data(), b.data(), c.data(), masses_, style_.ring));
+        }
+        ++k.clusters;
+        break;
+      case HairLevel::strips:
+        append(strips, strip_surface(strip_, first, centre, style_.strip_width_m));
+        ++k.strips;
+        break;
+    }
+  }
+  std::vector<GlPrimitive> out;
+  if (!strand_points.empty()) {
+    out.push_back(strand_lines_primitive(strand_points, masses_));
+    k.vertices += strand_points.size(), k.lines += out.back().indices.size() / 2;
+  }
+  using Named = std::pair<const HairSurface*, const char*>;
+  for (auto [surface, name] : {Named{&clusters, "clusters"}, Named{&strips, "strips"}}) {
+    if (surface->triangles.empty()) continue;
+    out.push_back(surface_primitive(*surface, name));
+    k.vertices += surface->vertices(), k.triangles += surface->triangles.size() / 3;
+  }
+  if (counts) *counts = k;
+  return out;
+}
+
+}  // namespace hairlod
