@@ -65,19 +65,20 @@ void run_guides(const GuidesOptions& o) {
   const int frames = std::max(1, int(std::lround(scene.time.duration_s / scene.time.frame_s)));
   std::vector<Eigen::Vector3f> guides, strands;
   double sim_ms = 0, interp_ms = 0, interp_max_ms = 0;
+  double t = 0;
   for (int f = 0; f < frames; ++f) {
     t0 = Clock::now();
-    sim.advance(f * scene.time.frame_s, motion);
+    sim.advance(t, motion);
     sim_ms += ms_since(t0);
     t0 = Clock::now();
     guides.resize(sim.state().x.size());
     for (size_t i = 0; i < guides.size(); ++i) guides[i] = sim.state().x[i].cast<float>();
-    interpolate_strands(ties, guides, motion((f + 1) * scene.time.frame_s).cast<float>(), strands, scene_threads(scene));
+    interpolate_strands(ties, guides, motion(t).cast<float>(), strands, scene_threads(scene));
     const double ms = ms_since(t0);
     interp_ms += ms, interp_max_ms = std::max(interp_max_ms, ms);
     if ((f + 1) % 10 == 0 || f + 1 == frames) std::fprintf(stderr, "hairsim guides: frame %d/%d\n", f + 1, frames);
   }
-  const double t_end = frames * scene.time.frame_s;
+  const double t_end = t;
   t0 = Clock::now();
   GlPrimitive lines = strand_lines_primitive(strands, o.render_points);
   const double buffers_ms = ms_since(t0);

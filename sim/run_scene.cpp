@@ -38,16 +38,15 @@ RunResult run_scene(const Scene& sc, const std::function<void(int, int)>& progre
   };
   keep(0, 0, start, 0, 0);
   const auto motion = [&](double time) { return world_from_head(sc.motion, time); };
+  double t = 0;
   for (int frame = 1; frame <= frames; ++frame) {
     const auto frame_start = Clock::now();
-    const double t = (frame - 1) * sc.time.frame_s;
     const FrameStats stats = sim.advance(t, motion);
     out.timings.max_frame_ms = std::max(out.timings.max_frame_ms, 1e3 * since(frame_start));
     out.max_stretch = std::max(out.max_stretch, max_stretch(s));
     for (const auto& x : s.x) out.finite = out.finite && x.allFinite();
-    const double t_end = frame * sc.time.frame_s;
     if (frame % sc.outputs.frames_every == 0 || renders.count(frame))
-      keep(frame, t_end, world_from_head(sc.motion, t_end), stats.scalp_contacts, stats.hair_pairs);
+      keep(frame, t, world_from_head(sc.motion, t), stats.scalp_contacts, stats.hair_pairs);
     if (progress) progress(frame, frames);
   }
   out.timings.simulate_s = since(t0);

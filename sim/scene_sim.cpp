@@ -93,7 +93,7 @@ SceneSim::SceneSim(const Scene& sc, const Eigen::Isometry3d& start) : scene_(sc)
 
 SceneSim::~SceneSim() = default;
 
-FrameStats SceneSim::advance(double t, const std::function<Eigen::Isometry3d(double)>& pose) {
+FrameStats SceneSim::advance(double& t, const std::function<Eigen::Isometry3d(double)>& pose) {
   StepInputs& in = scratch_->in;
   const std::optional<BroadPhase> hair = broad_phase(scene_.collision.hair);
   FrameStats out;

@@ -30,8 +30,9 @@ class SceneSim {
   SceneSim(const SceneSim&) = delete;
   SceneSim& operator=(const SceneSim&) = delete;
 
-  // One frame of scene.time.frame_s: pose(t) for t in [t0, t0 + frame_s] is the head's pose.
-  FrameStats advance(double t0, const std::function<Eigen::Isometry3d(double)>& pose);
+  // One frame of scene.time.frame_s: pose(t) for t in [t, t + frame_s] is
+  // the head's pose. t is advanced by the substeps' dt, one by one.
+  FrameStats advance(double& t, const std::function<Eigen::Isometry3d(double)>& pose);
 
   const HairState& state() const { return s_; }
   const Package& package() const { return package_; }

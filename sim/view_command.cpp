@@ -225,7 +225,7 @@ void run_viewer(const ViewOptions& o) {
     const auto t_sim = Clock::now();
     FrameStats stats;
     if (!c.paused) {
-      const double t0 = t, frame_s = scene.time.frame_s;
+      const double t0 = t, frame_s = scene.time.frame_s;  // advance moves t on by the frame
       const Eigen::Quaterniond q0(previous_user.linear()), q1(user.linear());
       stats = sim.advance(t, [&](double time) {
         const double w = std::clamp((time - t0) / frame_s, 0.0, 1.0);
@@ -234,7 +234,6 @@ void run_viewer(const ViewOptions& o) {
         u.rotate(q0.slerp(w, q1));
         return u * motion(time);
       });
-      t += frame_s;
       previous_user = user;
     }
     const double sim_ms = ms_since(t_sim);
