@@ -12,10 +12,13 @@
 namespace hairlod {
 
 GlPrimitive strand_lines_primitive(const std::vector<Eigen::Vector3f>& positions, int masses_per_strand);
+// The same into p, reusing its buffers: frame after frame nothing is allocated once they are big enough.
+void write_strand_lines(const std::vector<Eigen::Vector3f>& positions, int masses_per_strand, GlPrimitive& p);
 
 // A cluster's or a strip's surface as textured triangles: POSITION, NORMAL,
 // TANGENT, TEXCOORD_0, with the generated hair texture (about 30 strands
 // across, alpha between them) and its normal map for bump mapping.
 GlPrimitive surface_primitive(const HairSurface& surface, const std::string& name);
+void write_surface(const HairSurface& surface, const std::string& name, GlPrimitive& p);
 
 }  // namespace hairlod

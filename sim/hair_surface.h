@@ -41,9 +41,17 @@ HairSurface cluster_surface(const Eigen::Vector3f* a, const Eigen::Vector3f* b, 
 // (make_strip_subdivision, a few ms) and every frame applies it.
 struct StripSubdivision {
   int masses = 0, levels = 0;
-  std::vector<std::vector<std::pair<int, float>>> weights;  // per fine vertex: (control point, weight)
-  std::vector<std::array<uint32_t, 4>> quads;               // fine faces, counter-clockwise from outside
-  std::vector<Eigen::Vector2f> uv;                          // per fine vertex
+  // Fine vertex i is the sum over k in [start[i], start[i + 1]) of weight[k] * control point control[k].
+  std::vector<uint32_t> start, control;
+  std::vector<float> weight;
+  std::vector<std::array<uint32_t, 4>> quads;  // fine faces, counter-clockwise from outside
+  std::vector<uint32_t> triangles;             // each quad as two triangles
+  std::vector<Eigen::Vector2f> uv;             // per fine vertex
+  // Per quad corner (4 per quad): the texture gradients from the corner's
+  // two edges e1 (to the next corner), e2 (to the previous):
+  // dP/du += a.x e1 + a.y e2, dP/dv += b.x e1 + b.y e2 (constant: the uv are).
+  std::vector<Eigen::Vector2f> du_from_edges, dv_from_edges;
+  size_t vertices() const { return uv.size(); }
 };
 StripSubdivision make_strip_subdivision(int masses, int levels = 2);
 

@@ -20,9 +20,17 @@ std::optional<Camera> scene_camera(const RenderSpec& r, double t) {
   return c;
 }
 
-void choose_levels(const RenderSpec& r, const Eigen::Vector3f& eye, const std::vector<Eigen::Vector3f>& roots,
+void choose_levels(const RenderSpec& r, const LevelView& view, const std::vector<Eigen::Vector3f>& roots,
                    std::vector<HairLevel>& levels) {
   levels.resize(roots.size(), HairLevel::strands);
+  if (r.level == LevelChoice::by_width) {
+    const WidthThresholds t{r.strands_from_px, r.clusters_from_px, r.hysteresis};
+    const double fov = view.fov_y_deg * 3.14159265358979323846 / 180;
+    for (size_t s = 0; s < roots.size(); ++s)
+      levels[s] = level_by_width(
+          projected_width_px(view.segment_width_m, (roots[s] - view.eye).norm(), fov, view.viewport_px), levels[s], t);
+    return;
+  }
   if (r.level != LevelChoice::by_distance) {
     const HairLevel fixed = r.level == LevelChoice::strands    ? HairLevel::strands
                             : r.level == LevelChoice::clusters ? HairLevel::clusters
@@ -31,7 +39,7 @@ void choose_levels(const RenderSpec& r, const Eigen::Vector3f& eye, const std::v
     return;
   }
   const DistanceThresholds t{r.clusters_from_m, r.strips_from_m, r.hysteresis};
-  for (size_t s = 0; s < roots.size(); ++s) levels[s] = level_by_distance((roots[s] - eye).norm(), levels[s], t);
+  for (size_t s = 0; s < roots.size(); ++s) levels[s] = level_by_distance((roots[s] - view.eye).norm(), levels[s], t);
 }
 
 }  // namespace hairlod

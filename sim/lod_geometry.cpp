@@ -57,46 +57,58 @@ LodGeometry::LodGeometry(int masses, int skeletons_per_segment, const LodStyle& 
     : masses_(masses), per_segment_(skeletons_per_segment), style_(style),
       strip_(make_strip_subdivision(masses, style.strip_levels)) {}
 
-std::vector<GlPrimitive> LodGeometry::build(const std::vector<Vec3>& x, const std::vector<HairLevel>& level,
-                                            const Vec3& centre, LodCounts* counts) const {
+std::vector<const GlPrimitive*> LodPrimitives::drawn() const {
+  std::vector<const GlPrimitive*> out;
+  for (const GlPrimitive* p : {&strands, &clusters, &strips})
+    if (!p->vertices.empty()) out.push_back(p);
+  return out;
+}
+
+void LodGeometry::build_into(const std::vector<Vec3>& x, const std::vector<HairLevel>& level, const Vec3& centre,
+                             LodPrimitives& out, LodCounts* counts) const {
   const size_t n = size_t(masses_), seg = n * size_t(per_segment_);
   LodCounts k;
-  std::vector<Vec3> strand_points, a, b, c;
-  HairSurface clusters, strips;
+  Scratch& w = scratch_;
+  w.strand_points.clear();
+  for (HairSurface* s : {&w.clusters, &w.strips})
+    s->position.clear(), s->normal.clear(), s->tangent.clear(), s->uv.clear(), s->triangles.clear();
   for (size_t s = 0; s < level.size() && (s + 1) * seg <= x.size(); ++s) {
     const Vec3* first = &x[s * seg];
     switch (level[s]) {
       case HairLevel::strands:
-        strand_points.insert(strand_points.end(), first, first + n);
+        w.strand_points.insert(w.strand_points.end(), first, first + n);
         ++k.strands;
         break;
       case HairLevel::clusters:
         if (per_segment_ == 3) {
-          append(clusters, cluster_surface(first, first + n, first + 2 * n, masses_, style_.ring));
+          append(w.clusters, cluster_surface(first, first + n, first + 2 * n, masses_, style_.ring));
         } else {
-          cluster_skeletons(first, masses_, centre, style_.cluster_radius_m, a, b, c);
-          append(clusters, cluster_surface(a.data(), b.data(), c.data(), masses_, style_.ring));
+          cluster_skeletons(first, masses_, centre, style_.cluster_radius_m, w.a, w.b, w.c);
+          append(w.clusters, cluster_surface(w.a.data(), w.b.data(), w.c.data(), masses_, style_.ring));
         }
         ++k.clusters;
         break;
       case HairLevel::strips:
-        append(strips, strip_surface(strip_, first, centre, style_.strip_width_m));
+        append(w.strips, strip_surface(strip_, first, centre, style_.strip_width_m));
         ++k.strips;
         break;
     }
   }
-  std::vector<GlPrimitive> out;
-  if (!strand_points.empty()) {
-    out.push_back(strand_lines_primitive(strand_points, masses_));
-    k.vertices += strand_points.size(), k.lines += out.back().indices.size() / 2;
-  }
-  using Named = std::pair<const HairSurface*, const char*>;
-  for (auto [surface, name] : {Named{&clusters, "clusters"}, Named{&strips, "strips"}}) {
-    if (surface->triangles.empty()) continue;
-    out.push_back(surface_primitive(*surface, name));
-    k.vertices += surface->vertices(), k.triangles += surface->triangles.size() / 3;
-  }
+  write_strand_lines(w.strand_points, masses_, out.strands);
+  k.vertices += w.strand_points.size(), k.lines += out.strands.indices.size() / 2;
+  write_surface(w.clusters, "clusters", out.clusters);
+  write_surface(w.strips, "strips", out.strips);
+  for (const HairSurface* s : {&w.clusters, &w.strips}) k.vertices += s->vertices(), k.triangles += s->triangles.size() / 3;
   if (counts) *counts = k;
+}
+
+std::vector<GlPrimitive> LodGeometry::build(const std::vector<Vec3>& x, const std::vector<HairLevel>& level,
+                                            const Vec3& centre, LodCounts* counts) const {
+  LodPrimitives prims;
+  build_into(x, level, centre, prims, counts);
+  std::vector<GlPrimitive> out;
+  for (GlPrimitive* p : {&prims.strands, &prims.clusters, &prims.strips})
+    if (!p->vertices.empty()) out.push_back(std::move(*p));
   return out;
 }
 

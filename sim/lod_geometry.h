@@ -37,6 +37,13 @@ struct LodCounts {
   size_t vertices = 0, triangles = 0, lines = 0;
 };
 
+// The three levels' primitives, rebuilt in place frame after frame (an
+// unused level is left with no vertices).
+struct LodPrimitives {
+  GlPrimitive strands, clusters, strips;
+  std::vector<const GlPrimitive*> drawn() const;  // those with vertices
+};
+
 class LodGeometry {
  public:
   // masses per skeleton and skeletons per segment (1, or 3 for a scene simulated as clusters).
@@ -47,13 +54,23 @@ class LodGeometry {
   // "outward" from it). Empty levels give no primitive.
   std::vector<GlPrimitive> build(const std::vector<Eigen::Vector3f>& x, const std::vector<HairLevel>& level,
                                  const Eigen::Vector3f& centre, LodCounts* counts = nullptr) const;
+  // The same into `out`, reusing its buffers and this object's scratch: once
+  // they are big enough a frame allocates nothing large (not thread-safe).
+  void build_into(const std::vector<Eigen::Vector3f>& x, const std::vector<HairLevel>& level,
+                  const Eigen::Vector3f& centre, LodPrimitives& out, LodCounts* counts = nullptr) const;
 
+  const LodStyle& style() const { return style_; }
   int segments(size_t masses_total) const { return int(masses_total / size_t(masses_ * per_segment_)); }
 
  private:
   int masses_, per_segment_;
   LodStyle style_;
   StripSubdivision strip_;
+  struct Scratch {
+    std::vector<Eigen::Vector3f> strand_points, a, b, c;
+    HairSurface clusters, strips;
+  };
+  mutable Scratch scratch_;
 };
 
 // The three copies of one skeleton a cluster is made of, around it.

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <memory>
 #include <numbers>
 
 #include "core/error.h"
@@ -148,8 +149,15 @@ PlanResult plan_levels(const PlanRequest& req, const std::function<void(const st
   for (size_t k = 1; k < runs.size(); ++k) ties[runs[k].guides] = tie_to_guides(runs[k].roots_head, n, ref.roots_head, n);
   const double scalp_area = surface_area(ref.run.package.scalp);
 
-  // Every candidate's hair at a frame, region by region.
-  auto build_hair = [&](const PlanCandidate& cand, int frame, const Vec3& centre_world) {
+  // Every candidate's geometry builder, made once (a strip's stencil is computed in it), reused frame after frame.
+  std::vector<std::unique_ptr<LodGeometry>> lods(nc);
+  for (size_t c = 0; c < nc; ++c)
+    if (out.candidates[c].level != HairLevel::strands)
+      lods[c] = std::make_unique<LodGeometry>(n, 1, lod_style_for(scalp_area, out.candidates[c].guides));
+  std::vector<LodPrimitives> built(size_t(req.regions));
+  // Candidate c's hair at a frame, region by region (kept: copied out for the pictures; else only timed).
+  auto build_hair = [&](size_t c, int frame, const Vec3& centre_world, bool kept) {
+    const PlanCandidate& cand = out.candidates[c];
     const GuideRun& g = run_of(cand);
     const RunFrame& f = *g.at.at(frame);
     std::vector<std::vector<GlPrimitive>> hair(size_t(req.regions));
@@ -158,14 +166,16 @@ PlanResult plan_levels(const PlanRequest& req, const std::function<void(const st
       if (g.guides == n_ref) x = f.positions;
       else interpolate_strands(ties.at(g.guides), f.positions, f.pose.cast<float>(), x, scene_threads(sc));
       for (int r = 0; r < req.regions; ++r) {
-        const std::vector<Vec3> part = strands_in(x, n, ref.region, r);
-        if (!part.empty()) hair[size_t(r)].push_back(strand_lines_primitive(part, n));
+        write_strand_lines(strands_in(x, n, ref.region, r), n, built[size_t(r)].strands);
+        if (kept) hair[size_t(r)].push_back(built[size_t(r)].strands);
       }
     } else {
-      const LodGeometry lod(n, 1, lod_style_for(scalp_area, g.guides));
       for (int r = 0; r < req.regions; ++r) {
         const std::vector<Vec3> part = strands_in(f.positions, n, g.region, r);
-        hair[size_t(r)] = lod.build(part, std::vector<HairLevel>(part.size() / size_t(n), cand.level), centre_world);
+        lods[c]->build_into(part, std::vector<HairLevel>(part.size() / size_t(n), cand.level), centre_world,
+                            built[size_t(r)]);
+        if (kept)
+          for (const GlPrimitive* p : built[size_t(r)].drawn()) hair[size_t(r)].push_back(*p);
       }
     }
     return hair;
@@ -175,11 +185,12 @@ PlanResult plan_levels(const PlanRequest& req, const std::function<void(const st
   // Build costs first (every candidate at every sample, timed), so the choice knows them.
   say("timing the geometry of " + std::to_string(nc) + " candidates at " + std::to_string(sample_frames.size()) +
       " frames");
-  for (PlanCandidate& cand : out.candidates)
+  for (size_t c = 0; c < nc; ++c)
     for (int frame : sample_frames) {
+      build_hair(c, frame, centre_at(frame), false);  // warm: buffers at their size
       const auto t0 = Clock::now();
-      const auto hair = build_hair(cand, frame, centre_at(frame));
-      cand.build_ms += ms_since(t0) / double(sample_frames.size());
+      build_hair(c, frame, centre_at(frame), false);
+      out.candidates[c].build_ms += ms_since(t0) / double(sample_frames.size());
     }
 
   const OffscreenGl gl;
@@ -203,7 +214,7 @@ PlanResult plan_levels(const PlanRequest& req, const std::function<void(const st
                   ps.distance_m, nc, req.regions);
     say(line);
     std::vector<std::vector<std::vector<GlPrimitive>>> hair(nc);  // [candidate][region]
-    for (size_t c = 0; c < nc; ++c) hair[c] = build_hair(out.candidates[c], frame, centre_at(frame));
+    for (size_t c = 0; c < nc; ++c) hair[c] = build_hair(c, frame, centre_at(frame), true);
     auto picture = [&](const std::vector<int>& choice) {
       std::vector<GlPrimitive> prims = head;
       for (int r = 0; r < req.regions; ++r) prims = joined(prims, hair[size_t(choice[size_t(r)])][size_t(r)]);
@@ -248,9 +259,22 @@ PlanResult plan_levels(const PlanRequest& req, const std::function<void(const st
       ps.choice = choice, ps.predicted_error = predicted, ps.plan_error = measured, ps.plan_image = std::move(img);
       break;
     }
+    auto cost_of = [&](const std::vector<int>& choice) {
+      double cost = 0;
+      for (int r = 0; r < req.regions; ++r) cost += out.region_share[size_t(r)] * out.candidates[size_t(choice[size_t(r)])].cost_ms();
+      return cost;
+    };
+    // One model for the whole head, measured within the budget, may be cheaper than the mix: the
+    // regions' errors do not add up exactly.
+    for (size_t c = 1; c < nc; ++c) {
+      const std::vector<int> uniform(size_t(req.regions), int(c));
+      if (ps.whole_error[c] > req.budget || cost_of(uniform) >= cost_of(ps.choice)) continue;
+      ps.choice = uniform, ps.plan_error = ps.whole_error[c], ps.plan_image = ps.whole_images[c];
+      ps.predicted_error = 0;
+      for (int r = 0; r < req.regions; ++r) ps.predicted_error += ps.region_error[size_t(r)][c];
+    }
     ps.reference_cost_ms = out.candidates[0].cost_ms();
-    for (int r = 0; r < req.regions; ++r)
-      ps.plan_cost_ms += out.region_share[size_t(r)] * out.candidates[size_t(ps.choice[size_t(r)])].cost_ms();
+    ps.plan_cost_ms = cost_of(ps.choice);
     out.samples.push_back(std::move(ps));
   }
   return out;

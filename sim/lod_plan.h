@@ -31,7 +31,9 @@
 //               predicted error (the regions' errors summed) is within
 //               the budget; the chosen mix is then rendered and its
 //               measured error checked, lambda raised until it holds (at
-//               worst every region at the reference, error 0).
+//               worst every region at the reference, error 0); a single
+//               candidate for the whole head replaces the mix when its
+//               measured error is within the budget and it costs less.
 #include <filesystem>
 #include <functional>
 #include <string>

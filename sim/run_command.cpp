@@ -89,12 +89,13 @@ void add_run_command(CLI::App& app) {
                             lod_style_for(surface_area(r.package.scalp), r.strands / per_segment));
       const Eigen::Vector3f centre_head = drape_centre(r.package.scalp).cast<float>();
       std::vector<HairLevel> levels;
+      LodPrimitives hair;  // rebuilt in place for every render
       for (const RunFrame& f : r.kept) {
         if (std::find(scene.outputs.render_frames.begin(), scene.outputs.render_frames.end(), f.index) ==
             scene.outputs.render_frames.end())
           continue;
-        std::vector<GlPrimitive> prims = {triangle_mesh_primitive("head", posed(r.package.head, f.pose)),
-                                          triangle_mesh_primitive("scalp", posed(r.package.scalp, f.pose))};
+        const std::vector<GlPrimitive> prims = {triangle_mesh_primitive("head", posed(r.package.head, f.pose)),
+                                                triangle_mesh_primitive("scalp", posed(r.package.scalp, f.pose))};
         RenderRequest req;
         req.view = View::side;
         req.width = scene.outputs.render_size[0], req.height = scene.outputs.render_size[1];
@@ -104,15 +105,17 @@ void add_run_command(CLI::App& app) {
         std::vector<Eigen::Vector3f> roots;
         for (size_t i = 0; i < f.positions.size(); i += size_t(r.masses_per_strand * per_segment))
           roots.push_back(f.positions[i]);
-        choose_levels(scene.render, req.camera->eye, roots, levels);
+        choose_levels(scene.render, {req.camera->eye, req.camera->fov_y_deg, req.height, 2.0 * lod.style().cluster_radius_m},
+                      roots, levels);
         const auto build_start = std::chrono::steady_clock::now();
         LodCounts counts;
-        for (GlPrimitive& p : lod.build(f.positions, levels, (f.pose.cast<float>() * centre_head), &counts))
-          prims.push_back(std::move(p));
+        lod.build_into(f.positions, levels, (f.pose.cast<float>() * centre_head), hair, &counts);
         const double build_ms = 1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - build_start).count();
+        std::vector<const GlPrimitive*> drawn = hair.drawn();
+        drawn.insert(drawn.begin(), {&prims[0], &prims[1]});
         char name[32];
         std::snprintf(name, sizeof name, "frame_%04d.png", f.index);
-        write_file_atomically(dir / name, png_bytes(renderer.render(prims, req)));
+        write_file_atomically(dir / name, png_bytes(renderer.render(drawn, req)));
         renders.push_back({{"index", f.index}, {"file", name},
                            {"camera_distance_m", (req.camera->eye - req.camera->target).norm()},
                            {"segments", {{"strands", counts.strands}, {"clusters", counts.clusters}, {"strips", counts.strips}}},

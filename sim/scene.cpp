@@ -39,7 +39,7 @@ constexpr std::string_view kIntegratorNames[] = {"paper", "verlet", "implicit_eu
 constexpr std::string_view kContactModelNames[] = {"paper", "projection"};
 constexpr std::string_view kScalpCollisionNames[] = {"none", "paper_exhaustive", "paper_binary_search",
                                                      "bvh",  "sdf_grid",         "swept"};
-constexpr std::string_view kLevelChoiceNames[] = {"by_distance", "strands", "clusters", "strips"};
+constexpr std::string_view kLevelChoiceNames[] = {"by_distance", "by_width", "strands", "clusters", "strips"};
 constexpr std::string_view kHairCollisionNames[] = {"none", "paper_exhaustive", "paper_strand_boxes", "uniform_grid"};
 
 static_assert(in_order(kAllRepresentations) && std::size(kRepresentationNames) == std::size(kAllRepresentations));
@@ -335,14 +335,19 @@ void read_outputs(const Section& top, OutputsSpec& outputs) {
 }
 
 void read_render(const Section& top, RenderSpec& r) {
-  const Section s = top.section("render", {"level", "clusters_from_m", "strips_from_m", "hysteresis", "kajiya_kay",
-                                           "fov_deg", "camera"});
+  const Section s = top.section("render", {"level", "clusters_from_m", "strips_from_m", "strands_from_px",
+                                           "clusters_from_px", "hysteresis", "kajiya_kay", "fov_deg", "camera"});
   s.read("level", r.level, kAllLevelChoices, level_choice_name);
   s.read("clusters_from_m", r.clusters_from_m, kPositive);
   s.read("strips_from_m", r.strips_from_m, kPositive);
   if (r.strips_from_m <= r.clusters_from_m)
     s.error(quoted(s.full("strips_from_m")) + " = " + show(r.strips_from_m) + " must be more than " +
             quoted(s.full("clusters_from_m")) + " = " + show(r.clusters_from_m));
+  s.read("strands_from_px", r.strands_from_px, kPositive);
+  s.read("clusters_from_px", r.clusters_from_px, kPositive);
+  if (r.clusters_from_px >= r.strands_from_px)
+    s.error(quoted(s.full("clusters_from_px")) + " = " + show(r.clusters_from_px) + " must be less than " +
+            quoted(s.full("strands_from_px")) + " = " + show(r.strands_from_px));
   s.read("hysteresis", r.hysteresis, Bounds{0.0, 0.5, false, true});
   if (s.has("kajiya_kay")) {
     if (!s.at("kajiya_kay").is_boolean())
@@ -387,7 +392,8 @@ json render_json(const RenderSpec& r) {
   for (const CameraKey& k : r.camera)
     camera.push_back({{"t_s", k.t_s}, {"eye_m", vec3_json(k.eye_m)}, {"target_m", vec3_json(k.target_m)}});
   json out = {{"level", level_choice_name(r.level)}, {"clusters_from_m", r.clusters_from_m},
-              {"strips_from_m", r.strips_from_m},    {"hysteresis", r.hysteresis},
+              {"strips_from_m", r.strips_from_m},    {"strands_from_px", r.strands_from_px},
+              {"clusters_from_px", r.clusters_from_px}, {"hysteresis", r.hysteresis},
               {"kajiya_kay", r.kajiya_kay},          {"fov_deg", r.fov_deg}};
   if (!camera.empty()) out["camera"] = camera;
   return out;

@@ -140,10 +140,11 @@ struct OutputsSpec {
 // camera. With camera keys the camera moves linearly between them (held
 // before the first and after the last); without, it frames the head from
 // the side.
-enum class LevelChoice { by_distance, strands, clusters, strips };
-inline constexpr LevelChoice kAllLevelChoices[] = {LevelChoice::by_distance, LevelChoice::strands,
-                                                   LevelChoice::clusters, LevelChoice::strips};
-std::string_view level_choice_name(LevelChoice v);  // "by_distance", "strands", "clusters", "strips"
+enum class LevelChoice { by_distance, by_width, strands, clusters, strips };
+inline constexpr LevelChoice kAllLevelChoices[] = {LevelChoice::by_distance, LevelChoice::by_width,
+                                                   LevelChoice::strands, LevelChoice::clusters, LevelChoice::strips};
+// "by_distance", "by_width" (a cluster's projected width), "strands", "clusters", "strips"
+std::string_view level_choice_name(LevelChoice v);
 
 struct CameraKey {
   double t_s = 0.0;
@@ -155,6 +156,8 @@ struct RenderSpec {
   LevelChoice level = LevelChoice::by_distance;
   double clusters_from_m = 1.5;  // > 0: camera to a segment's root
   double strips_from_m = 4.0;    // > clusters_from_m
+  double strands_from_px = 24;   // by_width: strands while a cluster is this wide on screen
+  double clusters_from_px = 4;   // < strands_from_px; strips below
   double hysteresis = 0.1;       // [0, 0.5)
   bool kajiya_kay = true;
   double fov_deg = 30.0;         // (1, 150)

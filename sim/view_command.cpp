@@ -94,8 +94,8 @@ struct Controls {
   bool dragging = false;
 };
 
-const LevelChoice kLevelCycle[] = {LevelChoice::by_distance, LevelChoice::strands, LevelChoice::clusters,
-                                   LevelChoice::strips};
+const LevelChoice kLevelCycle[] = {LevelChoice::by_distance, LevelChoice::by_width, LevelChoice::strands,
+                                   LevelChoice::clusters, LevelChoice::strips};
 
 Eigen::Isometry3d user_pose(const Controls& c) {
   Eigen::Isometry3d p = Eigen::Isometry3d::Identity();
@@ -126,7 +126,7 @@ void on_key(GLFWwindow* w, int key, int, int action, int) {
     case GLFW_KEY_PAGE_DOWN: c.offset.z() -= step; break;
     case GLFW_KEY_EQUAL: case GLFW_KEY_KP_ADD: c.distance_m = std::max(0.2, c.distance_m / 1.1); break;
     case GLFW_KEY_MINUS: case GLFW_KEY_KP_SUBTRACT: c.distance_m = std::min(50.0, c.distance_m * 1.1); break;
-    case GLFW_KEY_L: c.level = (c.level + 1) % 4; break;
+    case GLFW_KEY_L: c.level = (c.level + 1) % int(std::size(kLevelCycle)); break;
     case GLFW_KEY_K: c.kajiya_kay = !c.kajiya_kay; break;
     case GLFW_KEY_SPACE: c.paused = !c.paused; break;
     case GLFW_KEY_R: c.yaw_deg = c.pitch_deg = 0, c.offset.setZero(); break;
@@ -210,6 +210,7 @@ void run_viewer(const ViewOptions& o) {
   }
   std::vector<HairLevel> levels;
   std::vector<Eigen::Vector3f> x;
+  LodPrimitives hair;  // rebuilt in place every frame
   double t = 0, frame_ms = 0;
   Eigen::Isometry3d previous_user = user_pose(c);
   for (int frame = 0; !glfwWindowShouldClose(window) && (o.frames == 0 || frame < o.frames); ++frame) {
@@ -255,15 +256,17 @@ void run_viewer(const ViewOptions& o) {
     for (size_t i = 0; i < x.size(); i += size_t(n * per_segment)) roots.push_back(x[i]);
     RenderSpec spec = scene.render;
     spec.level = kLevelCycle[c.level];
-    choose_levels(spec, cam.eye, roots, levels);
-    LodCounts counts;
-    std::vector<GlPrimitive> prims = {triangle_mesh_primitive("head", posed(sim.package().head, pose)),
-                                      triangle_mesh_primitive("scalp", posed(sim.package().scalp, pose))};
-    for (GlPrimitive& p : lod.build(x, levels, centre, &counts)) prims.push_back(std::move(p));
-    const double build_ms = ms_since(t_build);
-
     int fw, fh;
     glfwGetFramebufferSize(window, &fw, &fh);
+    choose_levels(spec, {cam.eye, cam.fov_y_deg, fh, 2.0 * lod.style().cluster_radius_m}, roots, levels);
+    LodCounts counts;
+    const GlPrimitive head = triangle_mesh_primitive("head", posed(sim.package().head, pose)),
+                      scalp = triangle_mesh_primitive("scalp", posed(sim.package().scalp, pose));
+    lod.build_into(x, levels, centre, hair, &counts);
+    std::vector<const GlPrimitive*> prims = hair.drawn();
+    prims.insert(prims.begin(), {&head, &scalp});
+    const double build_ms = ms_since(t_build);
+
     const auto t_draw = Clock::now();
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     renderer.draw(prims, cam, fw, fh, ShadingOptions{c.kajiya_kay, 2});
@@ -320,7 +323,7 @@ void add_view_command(CLI::App& app) {
       "the camera picks (the scene's render section). On screen: frame time (simulation, geometry), the\n"
       "level and how many segments are at each, the camera distance.\n"
       "  drag: turn the head   arrows, page up/down: move it   scroll or +/-: zoom\n"
-      "  L: level (by distance, strands, clusters, strips)   K: Kajiya-Kay highlight   space: pause\n"
+      "  L: level (by distance, by projected width, strands, clusters, strips)   K: Kajiya-Kay highlight   space: pause\n"
       "  R: reset the head   Q or Esc: quit\n"
       "Without a display, run it under xvfb-run. --frames, --zoom-to and --spin script a run (for tests).");
   cmd->add_option("--scene", o->scene, "Scene file (JSON)")->required();

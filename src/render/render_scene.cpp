@@ -126,13 +126,30 @@ OffscreenRenderer::OffscreenRenderer() : impl_(std::make_unique<Impl>()) {}
 OffscreenRenderer::~OffscreenRenderer() = default;
 
 RgbaImage OffscreenRenderer::render(const std::vector<GlPrimitive>& prims, const RenderRequest& req) {
+  std::vector<const GlPrimitive*> pointers;
+  for (const GlPrimitive& p : prims) pointers.push_back(&p);
+  if (req.camera) return render(pointers, req);
+  RenderRequest framed = req;
+  framed.camera = framing_camera(prims, req.view, req.azimuth_deg);
+  return render(pointers, framed);
+}
+
+RgbaImage OffscreenRenderer::render(const std::vector<const GlPrimitive*>& prims, const RenderRequest& req) {
   GLint max_size = 0;
   glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_size);
   if (req.width < 16 || req.height < 16 || req.width > max_size || req.height > max_size)
     throw Error("--size " + std::to_string(req.width) + "x" + std::to_string(req.height) + ": each side must be 16 to " +
                 std::to_string(max_size) + " pixels");
+  Camera camera;
+  if (req.camera) {
+    camera = *req.camera;
+  } else {
+    std::vector<GlPrimitive> framing_set;  // only to frame: the scalp or the triangles
+    for (const GlPrimitive* p : prims)
+      if (p->name == "scalp" || p->name == "head") framing_set.push_back(*p);
+    camera = framing_camera(framing_set, req.view, req.azimuth_deg);
+  }
   const Framebuffer fb(req.width, req.height);
-  const Camera camera = req.camera ? *req.camera : framing_camera(prims, req.view, req.azimuth_deg);
   ShadingOptions shading;
   shading.kajiya_kay = req.kajiya_kay, shading.point_size = req.point_size;
   impl_->renderer.draw(prims, camera, req.width, req.height, shading);

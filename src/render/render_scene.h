@@ -38,6 +38,8 @@ class OffscreenRenderer {
   OffscreenRenderer();
   ~OffscreenRenderer();
   RgbaImage render(const std::vector<GlPrimitive>& primitives, const RenderRequest& request);
+  // The same without copying the primitives together (the camera frames the first ones' scalp).
+  RgbaImage render(const std::vector<const GlPrimitive*>& primitives, const RenderRequest& request);
 
  private:
   struct Impl;

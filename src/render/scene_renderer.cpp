@@ -175,6 +175,13 @@ unsigned SceneRenderer::texture_for(const RgbaImage& img) {
 
 void SceneRenderer::draw(const std::vector<GlPrimitive>& prims, const Camera& camera, int width, int height,
                          const ShadingOptions& options) {
+  std::vector<const GlPrimitive*> pointers;
+  for (const GlPrimitive& p : prims) pointers.push_back(&p);
+  draw(pointers, camera, width, height, options);
+}
+
+void SceneRenderer::draw(const std::vector<const GlPrimitive*>& prims, const Camera& camera, int width, int height,
+                         const ShadingOptions& options) {
   glUseProgram(program_);
   glBindVertexArray(vao_);
   const Eigen::Matrix4f view = view_from_world(camera), proj = clip_from_view(camera, float(width) / float(height));
@@ -189,7 +196,8 @@ void SceneRenderer::draw(const std::vector<GlPrimitive>& prims, const Camera& ca
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glEnable(GL_DEPTH_TEST);
   glEnable(GL_PROGRAM_POINT_SIZE);
-  for (const GlPrimitive& p : prims) {
+  for (const GlPrimitive* primitive : prims) {
+    const GlPrimitive& p = *primitive;
     if (p.vertices.empty()) continue;
     glBindBuffer(GL_ARRAY_BUFFER, buffers_[0]);
     glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(p.vertices.size() * sizeof(float)), p.vertices.data(), GL_STREAM_DRAW);

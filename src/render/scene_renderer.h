@@ -43,6 +43,8 @@ class SceneRenderer {
   SceneRenderer& operator=(const SceneRenderer&) = delete;
 
   // Clears to white and draws into the bound framebuffer's width x height.
+  void draw(const std::vector<const GlPrimitive*>& primitives, const Camera& camera, int width, int height,
+            const ShadingOptions& options = {});
   void draw(const std::vector<GlPrimitive>& primitives, const Camera& camera, int width, int height,
             const ShadingOptions& options = {});
 

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 
 #include "core/error.h"
@@ -90,10 +91,16 @@ TEST(HairView, LevelsFollowDistanceOrAreFixed) {
   RenderSpec r;  // strands to 1.5 m, clusters to 4 m, strips beyond
   const std::vector<Vector3f> roots = {{0, 0, -1}, {0, 0, -3}, {0, 0, -6}};
   std::vector<HairLevel> levels;
-  choose_levels(r, Vector3f::Zero(), roots, levels);
+  choose_levels(r, LevelView{}, roots, levels);
+  EXPECT_EQ(levels, (std::vector<HairLevel>{HairLevel::strands, HairLevel::clusters, HairLevel::strips}));
+  // By width: an 8 mm cluster under 30 degrees on 480 px is 28.7 px at
+  // 0.25 m, 7.2 px at 1 m and 1.2 px at 6 m: strands, clusters, strips.
+  r.level = LevelChoice::by_width;
+  levels.clear();
+  choose_levels(r, LevelView{}, {{0, 0, -0.25f}, {0, 0, -1}, {0, 0, -6}}, levels);
   EXPECT_EQ(levels, (std::vector<HairLevel>{HairLevel::strands, HairLevel::clusters, HairLevel::strips}));
   r.level = LevelChoice::clusters;
-  choose_levels(r, Vector3f::Zero(), roots, levels);
+  choose_levels(r, LevelView{}, roots, levels);
   EXPECT_EQ(levels, std::vector<HairLevel>(3, HairLevel::clusters));
 }
 
@@ -164,4 +171,38 @@ TEST(Shading, KajiyaKayAddsAHighlightToStrands) {
   std::printf("mean r+g+b at the centre: %.0f plain, %.0f with Kajiya-Kay\n", plain, highlighted);
   EXPECT_LT(plain, 200);  // dark brown (white is 765)
   EXPECT_GT(highlighted, plain + 100);
+}
+
+// Rebuilding into the same primitives gives the same buffers as building
+// fresh ones; what each costs a frame for 1000 clusters and 1000 strips of
+// 40 masses (in turn, same process).
+TEST(LodGeometry, InPlaceBuildEqualsFreshAndIsTimed) {
+  std::vector<Vector3f> x;
+  for (int s = 0; s < 1000; ++s) {
+    const float a = 0.006f * float(s);
+    const auto one = hanging(0.1f * std::cos(a), 0.1f * std::sin(a), 40);
+    x.insert(x.end(), one.begin(), one.end());
+  }
+  const LodGeometry lod(40, 1, LodStyle{});
+  for (HairLevel level : {HairLevel::clusters, HairLevel::strips}) {
+    const std::vector<HairLevel> levels(1000, level);
+    LodPrimitives in_place;
+    lod.build_into(x, levels, Vector3f::Zero(), in_place);
+    double fresh_ms = 0, in_place_ms = 0;
+    using Clock = std::chrono::steady_clock;
+    for (int round = 0; round < 2; ++round) {
+      auto t0 = Clock::now();
+      const std::vector<GlPrimitive> fresh = lod.build(x, levels, Vector3f::Zero());
+      fresh_ms += std::chrono::duration<double, std::milli>(Clock::now() - t0).count() / 2;
+      t0 = Clock::now();
+      lod.build_into(x, levels, Vector3f::Zero(), in_place);
+      in_place_ms += std::chrono::duration<double, std::milli>(Clock::now() - t0).count() / 2;
+      ASSERT_EQ(fresh.size(), 1u);
+      const GlPrimitive& p = level == HairLevel::clusters ? in_place.clusters : in_place.strips;
+      EXPECT_EQ(fresh[0].vertices, p.vertices);
+      EXPECT_EQ(fresh[0].indices, p.indices);
+    }
+    std::printf("1000 %s x 40 masses: %.1f ms fresh, %.1f ms rebuilt in place (%zu vertices)\n", hair_level_name(level),
+                fresh_ms, in_place_ms, (level == HairLevel::clusters ? in_place.clusters : in_place.strips).vertex_count());
+  }
 }

@@ -38,7 +38,7 @@ Scene unusual_scene() {
   s.forces = {3.7, 2e-5, 0.1, 0.2, 0.3, ContactModel::projection, 0.45};
   s.collision = {ScalpCollision::sdf_grid, CollisionSurface::scalp, HairCollision::uniform_grid, 0.001, 0.003};
   s.outputs = {2, {0, 10, 45}, {640, 360}};
-  s.render = {LevelChoice::clusters, 0.75, 2.5, 0.2, false, 45.0,
+  s.render = {LevelChoice::by_width, 0.75, 2.5, 30.0, 6.5, 0.2, false, 45.0,
               {{0.0, {0.1, 0.2, 0.9}, {0, 0, 0}}, {1.5, {2, 1, 6}, {0, -0.05, 0}}}};
   s.threads = 3;
   return s;
@@ -290,9 +290,11 @@ TEST(Scene, ReadSceneResolvesThePackageBesideTheFileAndNamesTheFileInErrors) {
 TEST(Scene, RenderSectionIsChecked) {
   auto with_render = [](json render) { return json{{"package", "p"}, {"render", std::move(render)}}; };
   EXPECT_EQ(error_of(with_render({{"level", "strands"}})), "");
-  EXPECT_NE(error_of(with_render({{"level", "hair"}})).find("is not one of: by_distance, strands, clusters, strips"),
+  EXPECT_NE(error_of(with_render({{"level", "hair"}})).find("is not one of: by_distance, by_width, strands, clusters, strips"),
             std::string::npos);
   EXPECT_NE(error_of(with_render({{"clusters_from_m", 5.0}})).find("\"render.strips_from_m\" = 4.0 must be more than \"render.clusters_from_m\" = 5.0"),
+            std::string::npos);
+  EXPECT_NE(error_of(with_render({{"clusters_from_px", 30.0}})).find("must be less than \"render.strands_from_px\""),
             std::string::npos);
   EXPECT_NE(error_of(with_render({{"kajiya_kay", 1}})).find("must be true or false"), std::string::npos);
   EXPECT_NE(error_of(with_render({{"hysteresis", 0.5}})).find("render.hysteresis"), std::string::npos);
