@@ -64,12 +64,6 @@ std::vector<Vec3> strands_in(const std::vector<Vec3>& x, int n, const std::vecto
   return out;
 }
 
-std::vector<GlPrimitive> joined(const std::vector<GlPrimitive>& a, const std::vector<GlPrimitive>& b) {
-  std::vector<GlPrimitive> out = a;
-  out.insert(out.end(), b.begin(), b.end());
-  return out;
-}
-
 }  // namespace
 
 PlanResult plan_levels(const PlanRequest& req, const std::function<void(const std::string&)>& progress) {
@@ -216,8 +210,9 @@ PlanResult plan_levels(const PlanRequest& req, const std::function<void(const st
     std::vector<std::vector<std::vector<GlPrimitive>>> hair(nc);  // [candidate][region]
     for (size_t c = 0; c < nc; ++c) hair[c] = build_hair(c, frame, centre_at(frame), true);
     auto picture = [&](const std::vector<int>& choice) {
-      std::vector<GlPrimitive> prims = head;
-      for (int r = 0; r < req.regions; ++r) prims = joined(prims, hair[size_t(choice[size_t(r)])][size_t(r)]);
+      std::vector<const GlPrimitive*> prims = {&head[0], &head[1]};
+      for (int r = 0; r < req.regions; ++r)
+        for (const GlPrimitive& p : hair[size_t(choice[size_t(r)])][size_t(r)]) prims.push_back(&p);
       return renderer.render(prims, rr);
     };
     const std::vector<int> all_reference(size_t(req.regions), 0);
