@@ -25,11 +25,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double ms_since(Clock::time_point t) { return 1e3 * std::chrono::duration<double>(Clock::now() - t).count(); }
 
-TriMesh posed(TriMesh m, const Eigen::Isometry3d& pose) {
-  for (auto& v : m.vertices) v = pose * v;
-  return m;
-}
-
 struct GuidesOptions {
   std::string scene, out;
   int guides = 5000, render_strands = 100000, render_points = 20;
@@ -83,9 +78,8 @@ void run_guides(const GuidesOptions& o) {
   GlPrimitive lines = strand_lines_primitive(strands, o.render_points);
   const double buffers_ms = ms_since(t0);
   const Eigen::Isometry3d pose = motion(t_end);
-  std::vector<GlPrimitive> prims = {triangle_mesh_primitive("head", posed(sim.package().head, pose)),
-                                    triangle_mesh_primitive("scalp", posed(sim.package().scalp, pose)),
-                                    std::move(lines)};
+  std::vector<GlPrimitive> prims = posed_head_primitives(sim.package(), pose);
+  prims.push_back(std::move(lines));
   const OffscreenGl gl;
   OffscreenRenderer renderer;
   RenderRequest rr;

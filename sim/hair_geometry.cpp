@@ -16,7 +16,17 @@ void set_layout(GlPrimitive& p, const std::string& name, GlMode mode, std::initi
   p.stride = offset;
 }
 
+TriMesh posed(TriMesh m, const Eigen::Isometry3d& pose) {
+  for (auto& v : m.vertices) v = pose * v;
+  return m;
+}
+
 }  // namespace
+
+std::vector<GlPrimitive> posed_head_primitives(const Package& package, const Eigen::Isometry3d& pose) {
+  return {triangle_mesh_primitive("head", posed(package.head, pose)),
+          triangle_mesh_primitive("scalp", posed(package.scalp, pose))};
+}
 
 void write_strand_lines(const std::vector<Eigen::Vector3f>& x, int n, GlPrimitive& p) {
   set_layout(p, "strands", GlMode::lines, {{"POSITION", 3}, {"NORMAL", 3}});

@@ -7,9 +7,14 @@
 #include <vector>
 
 #include "gl/gl_buffers.h"
+#include "gl/read_package.h"
 #include "sim/hair_surface.h"
 
 namespace hairlod {
+
+// The package's head and scalp moved to `pose` (head -> world): "head" and
+// "scalp" primitives as the renderer draws (and frames) them.
+std::vector<GlPrimitive> posed_head_primitives(const Package& package, const Eigen::Isometry3d& pose);
 
 GlPrimitive strand_lines_primitive(const std::vector<Eigen::Vector3f>& positions, int masses_per_strand);
 // The same into p, reusing its buffers: frame after frame nothing is allocated once they are big enough.

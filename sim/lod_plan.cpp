@@ -51,11 +51,6 @@ int region_of(const Vec3& root, const Vec3& centre, int regions) {
   return std::min(regions - 1, int(shifted / width));
 }
 
-TriMesh posed(TriMesh m, const Eigen::Isometry3d& pose) {
-  for (auto& v : m.vertices) v = pose * v;
-  return m;
-}
-
 // The strands of `x` (n points each) whose region is r.
 std::vector<Vec3> strands_in(const std::vector<Vec3>& x, int n, const std::vector<int>& region, int r) {
   std::vector<Vec3> out;
@@ -195,8 +190,7 @@ PlanResult plan_levels(const PlanRequest& req, const std::function<void(const st
     ps.frame = frame;
     const RunFrame& rf = *ref.at.at(frame);
     ps.t_s = rf.t_s;
-    const std::vector<GlPrimitive> head = {triangle_mesh_primitive("head", posed(ref.run.package.head, rf.pose)),
-                                           triangle_mesh_primitive("scalp", posed(ref.run.package.scalp, rf.pose))};
+    const std::vector<GlPrimitive> head = posed_head_primitives(ref.run.package, rf.pose);
     RenderRequest rr;
     rr.width = sc.outputs.render_size[0], rr.height = sc.outputs.render_size[1];
     rr.kajiya_kay = sc.render.kajiya_kay;

@@ -22,11 +22,6 @@
 namespace hairlod {
 namespace {
 
-TriMesh posed(TriMesh m, const Eigen::Isometry3d& pose) {
-  for (auto& v : m.vertices) v = pose * v;
-  return m;
-}
-
 // A bar on a terminal, a line every 10 % otherwise.
 void show_progress(int frame, int frames) {
   static const bool tty = isatty(2);
@@ -94,8 +89,7 @@ void add_run_command(CLI::App& app) {
         if (std::find(scene.outputs.render_frames.begin(), scene.outputs.render_frames.end(), f.index) ==
             scene.outputs.render_frames.end())
           continue;
-        const std::vector<GlPrimitive> prims = {triangle_mesh_primitive("head", posed(r.package.head, f.pose)),
-                                                triangle_mesh_primitive("scalp", posed(r.package.scalp, f.pose))};
+        const std::vector<GlPrimitive> prims = posed_head_primitives(r.package, f.pose);
         RenderRequest req;
         req.view = View::side;
         req.width = scene.outputs.render_size[0], req.height = scene.outputs.render_size[1];

@@ -105,11 +105,6 @@ Eigen::Isometry3d user_pose(const Controls& c) {
   return p;
 }
 
-TriMesh posed(TriMesh m, const Eigen::Isometry3d& pose) {
-  for (auto& v : m.vertices) v = pose * v;
-  return m;
-}
-
 Controls& controls_of(GLFWwindow* w) { return *static_cast<Controls*>(glfwGetWindowUserPointer(w)); }
 
 void on_key(GLFWwindow* w, int key, int, int action, int) {
@@ -260,11 +255,10 @@ void run_viewer(const ViewOptions& o) {
     glfwGetFramebufferSize(window, &fw, &fh);
     choose_levels(spec, {cam.eye, cam.fov_y_deg, fh, 2.0 * lod.style().cluster_radius_m}, roots, levels);
     LodCounts counts;
-    const GlPrimitive head = triangle_mesh_primitive("head", posed(sim.package().head, pose)),
-                      scalp = triangle_mesh_primitive("scalp", posed(sim.package().scalp, pose));
+    const std::vector<GlPrimitive> head = posed_head_primitives(sim.package(), pose);
     lod.build_into(x, levels, centre, hair, &counts);
     std::vector<const GlPrimitive*> prims = hair.drawn();
-    prims.insert(prims.begin(), {&head, &scalp});
+    prims.insert(prims.begin(), {&head[0], &head[1]});
     const double build_ms = ms_since(t_build);
 
     const auto t_draw = Clock::now();
