@@ -1,9 +1,9 @@
 #include "scalp_tools/collision_study.h"
 
-#include <chrono>
 #include <map>
 #include <random>
 
+#include "core/stopwatch.h"
 #include "collision/hair_broad_phase.h"
 #include "collision/rough_rectangles.h"
 #include "collision/sdf_grid.h"
@@ -17,8 +17,7 @@
 namespace hairlod {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+using Clock = SteadyClock;
 
 // The tolerance band: an answer may differ from the exact one only where the
 // exact answer itself flips when the query moves by eps along an axis,

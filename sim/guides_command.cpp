@@ -1,13 +1,13 @@
 #include "sim/guides_command.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <numeric>
 #include <random>
 
+#include "core/stopwatch.h"
 #include "core/error.h"
 #include "core/machine.h"
 #include "io/atomic_write.h"
@@ -22,8 +22,7 @@
 namespace hairlod {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double ms_since(Clock::time_point t) { return 1e3 * std::chrono::duration<double>(Clock::now() - t).count(); }
+using Clock = SteadyClock;
 
 struct GuidesOptions {
   std::string scene, out;
@@ -57,7 +56,7 @@ void run_guides(const GuidesOptions& o) {
   const GuideTies ties = tie_to_guides(guide_roots, scene.hair.masses, render_roots, o.render_points);
   const double ties_ms = ms_since(t0);
 
-  const int frames = std::max(1, int(std::lround(scene.time.duration_s / scene.time.frame_s)));
+  const int frames = scene_frames(scene);
   std::vector<Eigen::Vector3f> guides, strands;
   double sim_ms = 0, interp_ms = 0, interp_max_ms = 0;
   double t = 0;
@@ -66,8 +65,7 @@ void run_guides(const GuidesOptions& o) {
     sim.advance(t, motion);
     sim_ms += ms_since(t0);
     t0 = Clock::now();
-    guides.resize(sim.state().x.size());
-    for (size_t i = 0; i < guides.size(); ++i) guides[i] = sim.state().x[i].cast<float>();
+    positions_as_float(sim.state(), guides);
     interpolate_strands(ties, guides, motion(t).cast<float>(), strands, scene_threads(scene));
     const double ms = ms_since(t0);
     interp_ms += ms, interp_max_ms = std::max(interp_max_ms, ms);

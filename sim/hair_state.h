@@ -19,6 +19,12 @@ struct HairState {
   bool is_root(size_t i) const { return i % size_t(masses_per_strand) == 0; }
 };
 
+// The masses' positions in single precision, as geometry and rendering take them.
+inline void positions_as_float(const HairState& s, std::vector<Eigen::Vector3f>& out) {
+  out.resize(s.x.size());
+  for (size_t i = 0; i < s.x.size(); ++i) out[i] = s.x[i].cast<float>();
+}
+
 // Everything the forces and contact responses read, SI units.
 struct HairPhysics {
   double gravity_mps2 = 9.81;                 // along -Y

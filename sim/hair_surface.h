@@ -22,6 +22,16 @@ struct HairSurface {
   size_t vertices() const { return position.size(); }
 };
 
+// Across the hair at node k of a skeleton of `masses` masses: the tangent
+// (central difference), "outward" (away from `centre`, e.g. the head's,
+// made perpendicular to the tangent; any perpendicular when they are
+// parallel) and across = tangent x outward, all unit. Clusters place their
+// copies and strips their control points in this frame.
+struct NodeFrame {
+  Eigen::Vector3f tangent, outward, across;
+};
+NodeFrame node_frame(const Eigen::Vector3f* x, int masses, int k, const Eigen::Vector3f& centre);
+
 // The paper's cluster: three skeletons of `masses` masses each (a, b, c:
 // left, right and behind around the segment's axis), corresponding nodes
 // joined into a generalized cylinder. Node k's cross-section is the circle

@@ -1,6 +1,7 @@
 #include "sim/hair_view.h"
 
 #include <algorithm>
+#include <numbers>
 
 namespace hairlod {
 
@@ -20,12 +21,18 @@ std::optional<Camera> scene_camera(const RenderSpec& r, double t) {
   return c;
 }
 
+std::vector<Eigen::Vector3f> segment_roots(const std::vector<Eigen::Vector3f>& x, size_t masses_per_segment) {
+  std::vector<Eigen::Vector3f> roots;
+  for (size_t i = 0; i < x.size(); i += masses_per_segment) roots.push_back(x[i]);
+  return roots;
+}
+
 void choose_levels(const RenderSpec& r, const LevelView& view, const std::vector<Eigen::Vector3f>& roots,
                    std::vector<HairLevel>& levels) {
   levels.resize(roots.size(), HairLevel::strands);
   if (r.level == LevelChoice::by_width) {
     const WidthThresholds t{r.strands_from_px, r.clusters_from_px, r.hysteresis};
-    const double fov = view.fov_y_deg * 3.14159265358979323846 / 180;
+    const double fov = view.fov_y_deg * std::numbers::pi / 180;
     for (size_t s = 0; s < roots.size(); ++s)
       levels[s] = level_by_width(
           projected_width_px(view.segment_width_m, (roots[s] - view.eye).norm(), fov, view.viewport_px), levels[s], t);

@@ -14,6 +14,9 @@ namespace hairlod {
 // nullopt when the scene has none (the renderer frames the head).
 std::optional<Camera> scene_camera(const RenderSpec& render, double t_s);
 
+// Each segment's root: the first of every `masses_per_segment` positions.
+std::vector<Eigen::Vector3f> segment_roots(const std::vector<Eigen::Vector3f>& x, size_t masses_per_segment);
+
 // What the level choice sees of the camera and the hair.
 struct LevelView {
   Eigen::Vector3f eye = Eigen::Vector3f::Zero();

@@ -19,17 +19,6 @@ void append(HairSurface& all, const HairSurface& part) {
   for (uint32_t t : part.triangles) all.triangles.push_back(base + t);
 }
 
-// A unit vector across the hair at node k: outward from `centre`, made
-// perpendicular to the tangent (any perpendicular when they are parallel).
-Vec3 outward_at(const Vec3* x, int masses, int k, const Vec3& centre, Vec3& tangent) {
-  const Vec3 d = k + 1 < masses ? Vec3(x[k + 1] - x[k]) : Vec3(x[k] - x[k - 1]);
-  tangent = d.norm() > 0 ? d.normalized() : Vec3::UnitY();
-  Vec3 o = x[k] - centre;
-  o -= tangent * tangent.dot(o);
-  if (o.norm() < 1e-9f) o = tangent.unitOrthogonal();
-  return o.normalized();
-}
-
 }  // namespace
 
 LodStyle lod_style_for(double scalp_area_m2, int segments) {
@@ -44,8 +33,8 @@ void cluster_skeletons(const Vec3* x, int masses, const Vec3& centre, float radi
                        std::vector<Vec3>& b, std::vector<Vec3>& c) {
   a.resize(size_t(masses)), b.resize(size_t(masses)), c.resize(size_t(masses));
   for (int k = 0; k < masses; ++k) {
-    Vec3 t;
-    const Vec3 o = outward_at(x, masses, k, centre, t), s = t.cross(o);
+    const NodeFrame frame = node_frame(x, masses, k, centre);
+    const Vec3 &o = frame.outward, &s = frame.across;
     const float r = radius * (1.f - 0.5f * float(k) / float(std::max(1, masses - 1)));
     a[size_t(k)] = x[k] + r * (-0.8660254f * s + 0.5f * o);  // left
     b[size_t(k)] = x[k] + r * (0.8660254f * s + 0.5f * o);   // right

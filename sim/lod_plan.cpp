@@ -1,11 +1,11 @@
 #include "sim/lod_plan.h"
 
-#include <chrono>
 #include <cmath>
 #include <map>
 #include <memory>
 #include <numbers>
 
+#include "core/stopwatch.h"
 #include "core/error.h"
 #include "geometry/triangle_quality.h"
 #include "render/image_error.h"
@@ -21,9 +21,8 @@
 namespace hairlod {
 namespace {
 
-using Clock = std::chrono::steady_clock;
+using Clock = SteadyClock;
 using Vec3 = Eigen::Vector3f;
-double ms_since(Clock::time_point t) { return 1e3 * std::chrono::duration<double>(Clock::now() - t).count(); }
 
 // A scene run with `guides` skeletons, keeping the sample frames.
 struct GuideRun {
@@ -78,7 +77,7 @@ PlanResult plan_levels(const PlanRequest& req, const std::function<void(const st
   out.region_names = region_names(req.regions);
 
   // Sample frames, evenly over the run.
-  const int frames = std::max(1, int(std::lround(sc.time.duration_s / sc.time.frame_s)));
+  const int frames = scene_frames(sc);
   std::vector<int> sample_frames;
   for (int i = 0; i < req.samples; ++i)
     sample_frames.push_back(req.samples == 1 ? frames : int(std::lround(double(i) * frames / (req.samples - 1))));

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
+#include "core/stopwatch.h"
 #include "io/atomic_write.h"
 #include "io/write_png.h"
 #include "render/offscreen_gl.h"
@@ -73,7 +74,7 @@ void add_run_command(CLI::App& app) {
       bin.append(reinterpret_cast<const char*>(f.positions.data()), f.positions.size() * sizeof(Eigen::Vector3f));
     }
     // Renders of the chosen frames: the posed head and scalp, the hair at its level of detail.
-    const auto render_start = std::chrono::steady_clock::now();
+    const auto render_start = SteadyClock::now();
     int rendered = 0;
     nlohmann::json renders = nlohmann::json::array();
     if (!scene.outputs.render_frames.empty()) {
@@ -96,15 +97,13 @@ void add_run_command(CLI::App& app) {
         req.kajiya_kay = scene.render.kajiya_kay;
         req.camera = scene_camera(scene.render, f.t_s);
         if (!req.camera) req.camera = framing_camera(prims, req.view);
-        std::vector<Eigen::Vector3f> roots;
-        for (size_t i = 0; i < f.positions.size(); i += size_t(r.masses_per_strand * per_segment))
-          roots.push_back(f.positions[i]);
+        const std::vector<Eigen::Vector3f> roots = segment_roots(f.positions, size_t(r.masses_per_strand * per_segment));
         choose_levels(scene.render, {req.camera->eye, req.camera->fov_y_deg, req.height, 2.0 * lod.style().cluster_radius_m},
                       roots, levels);
-        const auto build_start = std::chrono::steady_clock::now();
+        const auto build_start = SteadyClock::now();
         LodCounts counts;
         lod.build_into(f.positions, levels, (f.pose.cast<float>() * centre_head), hair, &counts);
-        const double build_ms = 1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - build_start).count();
+        const double build_ms = ms_since(build_start);
         std::vector<const GlPrimitive*> drawn = hair.drawn();
         drawn.insert(drawn.begin(), {&prims[0], &prims[1]});
         char name[32];
@@ -118,7 +117,7 @@ void add_run_command(CLI::App& app) {
         ++rendered;
       }
     }
-    const double render_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - render_start).count();
+    const double render_s = seconds_since(render_start);
     const nlohmann::json index = {
         {"format", "frames.bin: float32 x y z per mass, masses in strand order, frames in this order"},
         {"strands", r.strands}, {"masses_per_strand", r.masses_per_strand}, {"frame_s", scene.time.frame_s},

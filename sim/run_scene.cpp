@@ -1,21 +1,17 @@
 #include "sim/run_scene.h"
 
-#include <chrono>
 #include <cmath>
 #include <set>
 
+#include "core/stopwatch.h"
 #include "sim/forces.h"
 #include "sim/head_motion.h"
 #include "sim/integrators.h"
 #include "sim/scene_sim.h"
 
 namespace hairlod {
-namespace {
 
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
-
-}  // namespace
+using Clock = SteadyClock;
 
 RunResult run_scene(const Scene& sc, const std::function<void(int, int)>& progress) {
   RunResult out;
@@ -27,13 +23,12 @@ RunResult run_scene(const Scene& sc, const std::function<void(int, int)>& progre
   out.strands = s.strands(), out.masses_per_strand = s.masses_per_strand;
 
   const auto t0 = Clock::now();
-  const int frames = std::max(1, int(std::lround(sc.time.duration_s / sc.time.frame_s)));
+  const int frames = scene_frames(sc);
   out.frames = frames;
   const std::set<int> renders(sc.outputs.render_frames.begin(), sc.outputs.render_frames.end());
   auto keep = [&](int index, double t, const Eigen::Isometry3d& pose, int contacts, int pairs) {
     RunFrame f{index, t, pose, {}, contacts, pairs};
-    f.positions.reserve(s.x.size());
-    for (const auto& x : s.x) f.positions.push_back(x.cast<float>());
+    positions_as_float(s, f.positions);
     out.kept.push_back(std::move(f));
   };
   keep(0, 0, start, 0, 0);
@@ -42,14 +37,14 @@ RunResult run_scene(const Scene& sc, const std::function<void(int, int)>& progre
   for (int frame = 1; frame <= frames; ++frame) {
     const auto frame_start = Clock::now();
     const FrameStats stats = sim.advance(t, motion);
-    out.timings.max_frame_ms = std::max(out.timings.max_frame_ms, 1e3 * since(frame_start));
+    out.timings.max_frame_ms = std::max(out.timings.max_frame_ms, ms_since(frame_start));
     out.max_stretch = std::max(out.max_stretch, max_stretch(s));
     for (const auto& x : s.x) out.finite = out.finite && x.allFinite();
     if (frame % sc.outputs.frames_every == 0 || renders.count(frame))
       keep(frame, t, world_from_head(sc.motion, t), stats.scalp_contacts, stats.hair_pairs);
     if (progress) progress(frame, frames);
   }
-  out.timings.simulate_s = since(t0);
+  out.timings.simulate_s = seconds_since(t0);
   return out;
 }
 

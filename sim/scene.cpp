@@ -439,6 +439,8 @@ int scene_threads(const Scene& s) {
   return resolve_threads(s.threads);
 }
 
+int scene_frames(const Scene& s) { return std::max(1, int(std::lround(s.time.duration_s / s.time.frame_s))); }
+
 Scene read_scene(const std::filesystem::path& file) {
   std::error_code ec;
   if (std::filesystem::is_directory(file, ec)) fail(file, "is a folder, not a scene file");

@@ -183,6 +183,9 @@ struct Scene {
 // threads resolved: 0 is the machine's hardware threads.
 int scene_threads(const Scene& s);
 
+// Output frames of the run: duration over frame length, rounded, at least 1.
+int scene_frames(const Scene& s);
+
 // Reads and checks a scene file; errors start with the file's path. The
 // package path is taken relative to the file's folder (not checked to exist).
 Scene read_scene(const std::filesystem::path& file);

@@ -1,7 +1,7 @@
 #include "sim/scene_sim.h"
 
-#include <chrono>
 
+#include "core/stopwatch.h"
 #include "sim/grow_skeletons.h"
 #include "sim/hair_contact.h"
 #include "sim/integrators.h"
@@ -10,8 +10,7 @@
 namespace hairlod {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+using Clock = SteadyClock;
 
 std::optional<BroadPhase> broad_phase(HairCollision h) {
   switch (h) {
@@ -51,7 +50,7 @@ int SceneSim::skeletons_per_segment() const { return scene_.hair.representation 
 SceneSim::SceneSim(const Scene& sc, const Eigen::Isometry3d& start) : scene_(sc), scratch_(std::make_unique<Scratch>()) {
   auto t0 = Clock::now();
   package_ = read_package(sc.package);
-  open_s = since(t0);
+  open_s = seconds_since(t0);
 
   t0 = Clock::now();
   GrowParams g;
@@ -64,7 +63,7 @@ SceneSim::SceneSim(const Scene& sc, const Eigen::Isometry3d& start) : scene_(sc)
   const ShellParams shell{sc.collision.shell_thickness_m, 0.0001};
   const TriMesh& surface = sc.collision.surface == CollisionSurface::head ? package_.head : package_.scalp;
   scalp_ = std::make_unique<ScalpContact>(surface, sc.collision.scalp, shell);
-  grow_s = since(t0);
+  grow_s = seconds_since(t0);
 
   // Settle on the still head at its starting pose.
   t0 = Clock::now();
@@ -81,7 +80,7 @@ SceneSim::SceneSim(const Scene& sc, const Eigen::Isometry3d& start) : scene_(sc)
     for (int k = 0; k < 120; ++k) step(Integrator::ftl, s_, in, w);
     for (auto& v : s_.v) v.setZero();
   }
-  settle_s = since(t0);
+  settle_s = seconds_since(t0);
 
   StepInputs& in = scratch_->in;
   in.physics = &physics_;

@@ -32,6 +32,17 @@ void subdivide(StripMesh& mesh, int levels) {
 
 }  // namespace
 
+NodeFrame node_frame(const Vec3* x, int masses, int k, const Vec3& centre) {
+  NodeFrame f;
+  const Vec3 d = x[std::min(k + 1, masses - 1)] - x[std::max(k - 1, 0)];
+  f.tangent = d.norm() > 0 ? Vec3(d.normalized()) : Vec3::UnitY();
+  Vec3 o = x[k] - centre;
+  o -= f.tangent * f.tangent.dot(o);
+  f.outward = o.norm() > 1e-9f ? Vec3(o.normalized()) : Vec3(f.tangent.unitOrthogonal());
+  f.across = f.tangent.cross(f.outward);
+  return f;
+}
+
 StripSubdivision make_strip_subdivision(int masses, int levels) {
   StripSubdivision sub;
   sub.masses = masses, sub.levels = levels;
@@ -88,10 +99,7 @@ HairSurface strip_surface(const StripSubdivision& sub, const Vec3* x, const Vec3
   if (masses < 2) return s;
   std::vector<Vec3> control(size_t(2 * masses));
   for (int k = 0; k < masses; ++k) {
-    const Vec3 t = (x[std::min(k + 1, masses - 1)] - x[std::max(k - 1, 0)]).normalized();
-    Vec3 across = t.cross(x[k] - centre);
-    if (!(across.norm() > 1e-12f)) across = t.unitOrthogonal();
-    across.normalize();
+    const Vec3 across = node_frame(x, masses, k, centre).across;
     control[size_t(2 * k)] = x[k] - 0.5f * width_m * across;
     control[size_t(2 * k + 1)] = x[k] + 0.5f * width_m * across;
   }

@@ -4,13 +4,13 @@
 #include <GLFW/glfw3.h>
 #include <GL/glext.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <memory>
 #include <numbers>
 
+#include "core/stopwatch.h"
 #include "core/error.h"
 #include "geometry/triangle_quality.h"
 #include "io/write_png.h"
@@ -26,8 +26,7 @@
 namespace hairlod {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double ms_since(Clock::time_point t) { return 1e3 * std::chrono::duration<double>(Clock::now() - t).count(); }
+using Clock = SteadyClock;
 
 // The overlay: an RGBA picture drawn over the frame with alpha blending.
 const char* kOverlayVertex = R"(#version 330 core
@@ -48,15 +47,7 @@ void main() { fragment = texture(overlay, uv); }
 class Overlay {
  public:
   Overlay() {
-    program_ = glCreateProgram();
-    for (auto [type, source] : {std::pair{GL_VERTEX_SHADER, kOverlayVertex}, std::pair{GL_FRAGMENT_SHADER, kOverlayFragment}}) {
-      const GLuint s = glCreateShader(type);
-      glShaderSource(s, 1, &source, nullptr);
-      glCompileShader(s);
-      glAttachShader(program_, s);
-      glDeleteShader(s);
-    }
-    glLinkProgram(program_);
+    program_ = link_program(kOverlayVertex, kOverlayFragment);
     glGenTextures(1, &texture_);
     glGenVertexArrays(1, &vao_);
   }
@@ -88,7 +79,7 @@ struct Controls {
   double yaw_deg = 0, pitch_deg = 0;          // the head, left-drag
   Eigen::Vector3d offset = Eigen::Vector3d::Zero();  // the head, arrow keys / page up, down
   double distance_m = 0.8;                    // the camera, scroll
-  int level = 0;                              // L: by distance, strands, clusters, strips
+  int level = 0;                              // L: index into kLevelCycle
   bool kajiya_kay = true, paused = false;
   double last_x = 0, last_y = 0;
   bool dragging = false;
@@ -244,11 +235,8 @@ void run_viewer(const ViewOptions& o) {
     cam.near_m = std::max(0.01f, 0.05f * float(c.distance_m)), cam.far_m = float(c.distance_m) + 10.f;
 
     const auto t_build = Clock::now();
-    const HairState& s = sim.state();
-    x.resize(s.x.size());
-    for (size_t i = 0; i < s.x.size(); ++i) x[i] = s.x[i].cast<float>();
-    std::vector<Eigen::Vector3f> roots;
-    for (size_t i = 0; i < x.size(); i += size_t(n * per_segment)) roots.push_back(x[i]);
+    positions_as_float(sim.state(), x);
+    const std::vector<Eigen::Vector3f> roots = segment_roots(x, size_t(n * per_segment));
     RenderSpec spec = scene.render;
     spec.level = kLevelCycle[c.level];
     int fw, fh;
@@ -285,16 +273,8 @@ void run_viewer(const ViewOptions& o) {
 
     const bool last = o.frames > 0 && frame + 1 == o.frames;
     if (last && !o.screenshot.empty()) {
-      RgbaImage shot;
-      shot.width = fw, shot.height = fh;
-      std::vector<uint8_t> raw(size_t(fw) * size_t(fh) * 4);
       glReadBuffer(GL_BACK);
-      glReadPixels(0, 0, fw, fh, GL_RGBA, GL_UNSIGNED_BYTE, raw.data());
-      shot.pixels.resize(raw.size());
-      const size_t row = size_t(fw) * 4;
-      for (int yy = 0; yy < fh; ++yy)
-        std::copy_n(raw.begin() + long(size_t(yy) * row), row, shot.pixels.begin() + long(size_t(fh - 1 - yy) * row));
-      write_png(o.screenshot, shot);
+      write_png(o.screenshot, read_pixels(fw, fh));
     }
     glfwSwapBuffers(window);
     frame_ms = ms_since(frame_start);

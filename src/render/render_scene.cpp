@@ -15,17 +15,17 @@ namespace hairlod {
 namespace {
 
 // Centre and radius to frame: the scalp's box (a head on a body stays framed), else every triangle.
-void framing(const std::vector<GlPrimitive>& prims, Eigen::Vector3f& centre, float& radius) {
+void framing(const std::vector<const GlPrimitive*>& prims, Eigen::Vector3f& centre, float& radius) {
   auto box_of = [](const GlPrimitive& p, Eigen::AlignedBox3f& box) {
     const size_t stride = p.stride / sizeof(float);
     for (size_t v = 0; v < p.vertex_count(); ++v) box.extend(Eigen::Vector3f(&p.vertices[v * stride]));
   };
   Eigen::AlignedBox3f box;
-  for (const auto& p : prims)
-    if (p.name == "scalp") box_of(p, box);
+  for (const GlPrimitive* p : prims)
+    if (p->name == "scalp") box_of(*p, box);
   if (box.isEmpty()) {
-    for (const auto& p : prims)
-      if (p.mode == GlMode::triangles) box_of(p, box);
+    for (const GlPrimitive* p : prims)
+      if (p->mode == GlMode::triangles) box_of(*p, box);
     centre = box.center();
     radius = 0.5f * box.diagonal().norm();
     return;
@@ -33,6 +33,12 @@ void framing(const std::vector<GlPrimitive>& prims, Eigen::Vector3f& centre, flo
   // The head is about 1.7 scalp heights tall and the scalp sits on its top.
   centre = box.center() - Eigen::Vector3f(0, 0.35f * box.sizes().y(), 0);
   radius = 0.6f * box.diagonal().norm();
+}
+
+std::vector<const GlPrimitive*> pointers_to(const std::vector<GlPrimitive>& prims) {
+  std::vector<const GlPrimitive*> out;
+  for (const GlPrimitive& p : prims) out.push_back(&p);
+  return out;
 }
 
 // A 4x multisampled framebuffer and a plain one it resolves into for reading.
@@ -70,15 +76,7 @@ class Framebuffer {
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo_[1]);
     glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_[1]);
-    std::vector<uint8_t> raw(static_cast<size_t>(width_) * height_ * 4);
-    glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, raw.data());
-    RgbaImage img;
-    img.width = width_, img.height = height_;
-    img.pixels.resize(raw.size());
-    const size_t row = static_cast<size_t>(width_) * 4;
-    for (int y = 0; y < height_; ++y)  // GL's first row is the bottom one
-      std::copy(raw.begin() + y * row, raw.begin() + (y + 1) * row, img.pixels.begin() + (height_ - 1 - y) * row);
-    return img;
+    return read_pixels(width_, height_);
   }
 
  private:
@@ -98,6 +96,10 @@ bool parse_view(const std::string& name, View& view) {
 }
 
 Camera framing_camera(const std::vector<GlPrimitive>& prims, View side, double azimuth_deg) {
+  return framing_camera(pointers_to(prims), side, azimuth_deg);
+}
+
+Camera framing_camera(const std::vector<const GlPrimitive*>& prims, View side, double azimuth_deg) {
   Eigen::Vector3f centre;
   float radius = 1;
   framing(prims, centre, radius);
@@ -126,12 +128,7 @@ OffscreenRenderer::OffscreenRenderer() : impl_(std::make_unique<Impl>()) {}
 OffscreenRenderer::~OffscreenRenderer() = default;
 
 RgbaImage OffscreenRenderer::render(const std::vector<GlPrimitive>& prims, const RenderRequest& req) {
-  std::vector<const GlPrimitive*> pointers;
-  for (const GlPrimitive& p : prims) pointers.push_back(&p);
-  if (req.camera) return render(pointers, req);
-  RenderRequest framed = req;
-  framed.camera = framing_camera(prims, req.view, req.azimuth_deg);
-  return render(pointers, framed);
+  return render(pointers_to(prims), req);
 }
 
 RgbaImage OffscreenRenderer::render(const std::vector<const GlPrimitive*>& prims, const RenderRequest& req) {
@@ -140,15 +137,7 @@ RgbaImage OffscreenRenderer::render(const std::vector<const GlPrimitive*>& prims
   if (req.width < 16 || req.height < 16 || req.width > max_size || req.height > max_size)
     throw Error("--size " + std::to_string(req.width) + "x" + std::to_string(req.height) + ": each side must be 16 to " +
                 std::to_string(max_size) + " pixels");
-  Camera camera;
-  if (req.camera) {
-    camera = *req.camera;
-  } else {
-    std::vector<GlPrimitive> framing_set;  // only to frame: the scalp or the triangles
-    for (const GlPrimitive* p : prims)
-      if (p->name == "scalp" || p->name == "head") framing_set.push_back(*p);
-    camera = framing_camera(framing_set, req.view, req.azimuth_deg);
-  }
+  const Camera camera = req.camera ? *req.camera : framing_camera(prims, req.view, req.azimuth_deg);
   const Framebuffer fb(req.width, req.height);
   ShadingOptions shading;
   shading.kajiya_kay = req.kajiya_kay, shading.point_size = req.point_size;

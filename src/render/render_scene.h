@@ -30,6 +30,7 @@ struct RenderRequest {
 // The camera render_scene uses for a side and azimuth: 30 degrees of view
 // framing the scalp's head (or every triangle).
 Camera framing_camera(const std::vector<GlPrimitive>& primitives, View side, double azimuth_deg = 0);
+Camera framing_camera(const std::vector<const GlPrimitive*>& primitives, View side, double azimuth_deg = 0);
 
 // Keeps its shaders and textures between pictures. Needs a current
 // OffscreenGl context. render throws Error for a bad size.
@@ -38,7 +39,7 @@ class OffscreenRenderer {
   OffscreenRenderer();
   ~OffscreenRenderer();
   RgbaImage render(const std::vector<GlPrimitive>& primitives, const RenderRequest& request);
-  // The same without copying the primitives together (the camera frames the first ones' scalp).
+  // The same without copying the primitives together.
   RgbaImage render(const std::vector<const GlPrimitive*>& primitives, const RenderRequest& request);
 
  private:

@@ -133,17 +133,34 @@ Eigen::Matrix4f clip_from_view(const Camera& c, float aspect) {
   return m;
 }
 
-SceneRenderer::SceneRenderer() {
-  program_ = glCreateProgram();
-  const GLuint vs = compile(GL_VERTEX_SHADER, kVertexShader), fs = compile(GL_FRAGMENT_SHADER, kFragmentShader);
-  glAttachShader(program_, vs);
-  glAttachShader(program_, fs);
-  glLinkProgram(program_);
+unsigned link_program(const char* vertex_source, const char* fragment_source) {
+  const GLuint program = glCreateProgram();
+  const GLuint vs = compile(GL_VERTEX_SHADER, vertex_source), fs = compile(GL_FRAGMENT_SHADER, fragment_source);
+  glAttachShader(program, vs);
+  glAttachShader(program, fs);
+  glLinkProgram(program);
   glDeleteShader(vs);
   glDeleteShader(fs);
   GLint ok = 0;
-  glGetProgramiv(program_, GL_LINK_STATUS, &ok);
+  glGetProgramiv(program, GL_LINK_STATUS, &ok);
   if (!ok) throw Error("render: shader program does not link");
+  return program;
+}
+
+RgbaImage read_pixels(int width, int height) {
+  std::vector<uint8_t> raw(size_t(width) * size_t(height) * 4);
+  glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, raw.data());
+  RgbaImage img;
+  img.width = width, img.height = height;
+  img.pixels.resize(raw.size());
+  const size_t row = size_t(width) * 4;
+  for (int y = 0; y < height; ++y)  // GL's first row is the bottom one
+    std::copy_n(raw.begin() + long(size_t(y) * row), row, img.pixels.begin() + long(size_t(height - 1 - y) * row));
+  return img;
+}
+
+SceneRenderer::SceneRenderer() {
+  program_ = link_program(kVertexShader, kFragmentShader);
   glGenVertexArrays(1, &vao_);
   glGenBuffers(2, buffers_);
 }

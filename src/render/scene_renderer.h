@@ -28,6 +28,12 @@ struct Camera {
 Eigen::Matrix4f view_from_world(const Camera& c);
 Eigen::Matrix4f clip_from_view(const Camera& c, float aspect);
 
+// A linked GLSL program from two sources; throws Error with the compiler's log.
+unsigned link_program(const char* vertex_source, const char* fragment_source);
+
+// The bound read framebuffer's colour, width x height, top row first.
+RgbaImage read_pixels(int width, int height);
+
 struct ShadingOptions {
   bool kajiya_kay = false;  // the strands' specular highlight (lines and textured hair)
   float point_size = 2;

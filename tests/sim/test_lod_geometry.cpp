@@ -118,7 +118,15 @@ TEST(ImageError, IsZeroForTheSamePictureAndCountsOnlyTheSubject) {
       }
   EXPECT_EQ(image_error(a, a), 0.0);
   EXPECT_NEAR(image_error(a, b), 0.5, 1e-6);
-  // A one-pixel shift of a 2-pixel-wide line is mostly absorbed by the 2x2 blocks.
+  // A 1-pixel line moved within its 2x2 block is no error; a 2-pixel line
+  // moved by one pixel across blocks is.
+  RgbaImage e = blank(64, 64), f = blank(64, 64);
+  for (int y = 0; y < 64; ++y)
+    for (int k = 0; k < 3; ++k) {
+      e.pixels[(size_t(y) * 64 + 20) * 4 + size_t(k)] = 0;
+      f.pixels[(size_t(y) * 64 + 21) * 4 + size_t(k)] = 0;
+    }
+  EXPECT_EQ(image_error(e, f), 0.0);
   RgbaImage c = blank(64, 64), d = blank(64, 64);
   for (int y = 0; y < 64; ++y)
     for (int k = 0; k < 3; ++k) {
