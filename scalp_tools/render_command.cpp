@@ -74,8 +74,9 @@ void add_render_command(CLI::App& app) {
       parse_view(o->view, req.view);
       jobs.emplace_back(o->out, req);
     }
+    OffscreenRenderer renderer;  // shaders compiled once for every job
     for (const auto& [path, r] : jobs) {
-      write_png(path, render_scene(prims, r));
+      write_png(path, renderer.render(prims, r));
       std::printf("wrote %s (%dx%d, %s)\n", path.string().c_str(), r.width, r.height, gl.renderer().c_str());
     }
   });
