@@ -21,6 +21,7 @@ add_library(scalp_tools_commands STATIC
   package.cpp
   place_roots.cpp
   poisson_disk.cpp
+  plausibility.cpp
   preprocess.cpp
   preprocess_command.cpp
   quality_report.cpp

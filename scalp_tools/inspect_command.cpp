@@ -32,8 +32,12 @@ void print_text(const nlohmann::json& j) {
                                                       std::to_string(j["head_breadth_m"].get<double>()) + " m)"
                                                 : "  (given)")
             << "\n"
-            << "frame:                up " << j["frame"]["up"].get<std::string>() << ", front "
-            << j["frame"]["front"].get<std::string>() << "\n"
+            << "frame:                " << j["frame"]["method"].get<std::string>()
+            << (j["frame"].contains("confidence") ? " (confidence " + std::to_string(j["frame"]["confidence"].get<double>()).substr(0, 4) + ")" : "")
+            << "\n"
+            << "head_from_file:       " << j["frame"]["head_from_file"][0].dump() << "\n"
+            << "                      " << j["frame"]["head_from_file"][1].dump() << "\n"
+            << "                      " << j["frame"]["head_from_file"][2].dump() << "\n"
             << "bbox (m):             min " << mm_triple(j["bbox_m"]["min"]) << "  max "
             << mm_triple(j["bbox_m"]["max"]) << "\n";
 }
@@ -59,7 +63,7 @@ nlohmann::json inspection_json(const ImportRequest& request, const ImportResult&
       {"units", unit_name(r.units)},
       {"units_detected", r.units_detected},
       {"head_breadth_m", r.head_breadth_m},
-      {"frame", {{"up", axis_name(request.frame.up)}, {"front", axis_name(request.frame.front)}}},
+      {"frame", frame_json(r)},
       {"parts", parts},
       {"import",
        {{"source_vertices", r.source_vertices},
@@ -87,7 +91,8 @@ void add_inspect_command(CLI::App& app) {
   add_frame_options(*cmd, opt->frame);
   cmd->add_flag("--json", opt->json, "Print the report as JSON");
   cmd->callback([opt] {
-    const ImportRequest request = import_request(opt->path, opt->frame);
+    ImportRequest request = import_request(opt->path, opt->frame);
+    request.fall_back_to_file_axes = true;  // a report, not a package: say what was found
     const ImportResult imported = import_mesh(request);
     for (const auto& w : imported.report.warnings) std::cerr << "warning: " << w << "\n";
     const nlohmann::json j = inspection_json(request, imported, mesh_topology(imported.mesh));

@@ -2,12 +2,15 @@
 
 #include <unistd.h>
 
+#include <cmath>
+
 #include "core/error.h"
 #include "core/sha256.h"
 #include "core/version.h"
 #include "gl/write_gl_raw.h"
 #include "gl/write_glb.h"
 #include "io/atomic_write.h"
+#include "scalp_tools/frame_options.h"
 
 namespace hairlod {
 namespace {
@@ -27,6 +30,25 @@ GlPrimitive roots_primitive(const RootSet& roots) {
   return prim;
 }
 
+nlohmann::json left_out_json(const ImportResult& imported) {
+  nlohmann::json pieces = nlohmann::json::array();
+  for (const LeftOutPiece& p : imported.skin.left_out)
+    pieces.push_back({{"parts", p.parts}, {"faces", p.faces}, {"area_m2", p.area}, {"share_of_skin", p.share_of_skin},
+                      {"where", p.inside ? "inside the skin" : "outside the skin"},
+                      {"why", "a separate piece smaller than the skin (the largest piece)"}});
+  return {{"excluded_faces", imported.report.excluded_faces}, {"pieces", pieces}};
+}
+
+nlohmann::json gates_json(const std::vector<Gate>& gates) {
+  nlohmann::json j = nlohmann::json::array();
+  for (const Gate& g : gates) {
+    nlohmann::json range = nlohmann::json::array();
+    for (double x : {g.low, g.high}) range.push_back(std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr));
+    j.push_back({{"measure", g.measure}, {"value", g.value}, {"unit", g.unit}, {"range", range}, {"pass", g.pass}});
+  }
+  return j;
+}
+
 }  // namespace
 
 nlohmann::json manifest_json(const PreprocessRequest& req, const PreprocessResult& r) {
@@ -42,8 +64,9 @@ nlohmann::json manifest_json(const PreprocessRequest& req, const PreprocessResul
   return {
       {"generator", std::string("hairlod scalp_tools ") + kVersion},
       {"units", "m"},
-      {"frame", {{"up", "+Y"}, {"front", "+Z"},
-                 {"source_up", axis_name(req.import.frame.up)}, {"source_front", axis_name(req.import.frame.front)}}},
+      {"frame", frame_json(r.imported.report)},
+      {"left_out", left_out_json(r.imported)},
+      {"plausibility", gates_json(r.gates)},
       {"source", {{"path", std::filesystem::absolute(req.import.path).string()},
                   {"sha256", sha256_file_hex(req.import.path)},
                   {"units", unit_name(r.imported.report.units)},

@@ -3,7 +3,9 @@
 #include <chrono>
 
 #include "core/error.h"
+#include "geometry/mesh_topology.h"
 #include "geometry/triangle_quality.h"
+#include "scalp_tools/plausibility.h"
 
 namespace hairlod {
 namespace {
@@ -40,10 +42,14 @@ PreprocessResult preprocess(const PreprocessRequest& req, const Progress& progre
   r.imported = import_mesh(req.import);
   done("import");
 
-  const auto cap = cap_section(r.imported.mesh);
+  // Only the skin: helper pieces (eyes, teeth, shells, cubes) play no part.
+  const std::vector<int>& skin_faces = r.imported.skin.skin_faces;
+  const TriMesh skin = submesh(r.imported.mesh, skin_faces);
+  const auto cap = cap_section(skin);
   if (const std::string why = implausible_head(cap); !why.empty()) fail(path, "no plausible scalp: " + why);
-  r.landmarks = head_landmarks(r.imported.mesh, *cap);
-  r.isolated = isolate_head(r.imported.mesh, r.landmarks, req.isolate);
+  r.landmarks = head_landmarks(skin, *cap);
+  r.isolated = isolate_head(skin, r.landmarks, req.isolate);
+  for (int& f : r.isolated.source_face) f = skin_faces[f];  // faces of the imported mesh
   done("isolate");
 
   const ScalpOverride& o = req.scalp_override;
@@ -99,6 +105,8 @@ PreprocessResult preprocess(const PreprocessRequest& req, const Progress& progre
   done("roots");
   r.root_uniformity = uniformity(r.roots.position, r.roots.area_m2);
   done("uniformity");
+  r.gates = check_plausibility(r);
+  done("gates");
   return r;
 }
 

@@ -10,6 +10,7 @@
 #include "geometry/mesh_topology.h"
 #include "geometry/triangle_quality.h"
 #include "io/import_mesh.h"
+#include "scalp_tools/gate.h"
 #include "scalp_tools/cgal/remesh_scalp.h"
 #include "scalp_tools/isolate_head.h"
 #include "scalp_tools/place_roots.h"
@@ -36,7 +37,7 @@ struct TriangleQuality {
 struct PreprocessResult {
   ImportResult imported;
   HeadLandmarks landmarks;
-  IsolatedHead isolated;
+  IsolatedHead isolated;    // of the skin only; source_face indexes imported.mesh
   TriMesh input_scalp;      // the input's own scalp triangles (whole faces), for input quality
   ScalpPatch separated;     // before remeshing
   RemeshResult remeshed;    // mesh == separated.mesh when remeshing is off
@@ -44,6 +45,7 @@ struct PreprocessResult {
   TriangleQuality input_quality, scalp_quality;
   Uniformity root_uniformity;
   double scalp_area_m2 = 0;
+  std::vector<Gate> gates;  // plausibility.h: every gate, passed or not
   std::vector<std::pair<std::string, double>> timings_s;  // per stage, in order
 };
 

@@ -138,10 +138,17 @@ void add_preprocess_command(CLI::App& app) {
       if (!builtin) throw;
       rethrow_naming(e, input);
     }
+    // The gates are reported, not yet enforced: their landmark finder misfires
+    // on the bangs CT head (issue 13), so a refusal would stop a good head.
+    std::vector<std::string> failed;
+    for (const Gate& g : result.gates)
+      if (!g.pass) failed.push_back(g.message());
     nlohmann::json manifest = manifest_json(req, result);
+    for (const auto& f : failed) manifest["warnings"].push_back("plausibility gate failed: " + f);
     if (builtin) manifest["source"]["path"] = kBuiltinHeadName;
     write_package(o->out, result, manifest, {o->format != "gl", o->format != "glb"});
     for (const auto& w : result.imported.report.warnings) std::cerr << "warning: " << w << "\n";
+    for (const auto& f : failed) std::cerr << "warning: plausibility gate failed: " << f << "\n";
     print_summary(manifest, o->out);
     if (o->report) {
       write_quality_report(o->out, result, manifest["source"]["path"].get<std::string>());

@@ -20,17 +20,21 @@ add_library(hairlod_core STATIC
   gl/write_glb.cpp
   geometry/cut_level_set.cpp
   geometry/detect_units.cpp
+  geometry/estimate_head_frame.cpp
+  geometry/surface_samples.cpp
   geometry/hairline_model.cpp
   geometry/head_landmarks.cpp
   geometry/flip_to_improve_angles.cpp
   geometry/head_frame.cpp
   geometry/mesh_topology.cpp
+  geometry/select_skin.cpp
   geometry/triangle_quality.cpp
   geometry/vertex_normals.cpp
   geometry/weld_vertices.cpp
   io/atomic_write.cpp
   io/import_mesh.cpp
   io/precheck_file.cpp
+  io/read_hair.cpp
   io/read_image.cpp
   io/run_plot.cpp
   io/write_obj.cpp

@@ -14,6 +14,7 @@ add_executable(hairlod_tests
   src/geometry/test_cut_level_set.cpp
   src/gl/test_hair_textures.cpp
   src/geometry/test_detect_units.cpp
+  src/geometry/test_estimate_head_frame.cpp
   src/geometry/test_head_frame.cpp
   src/geometry/test_mesh_cleanup.cpp
   src/geometry/test_mesh_topology.cpp
@@ -22,6 +23,7 @@ add_executable(hairlod_tests
   src/render/test_render_scene.cpp
   src/synth/test_synthetic_head.cpp
   scalp_tools/test_inspect_json.cpp
+  scalp_tools/test_groom_hairline.cpp
   scalp_tools/test_hausdorff.cpp
   scalp_tools/test_package.cpp
   scalp_tools/test_preprocess_heads.cpp

@@ -10,6 +10,7 @@
 
 #include "core/error.h"
 #include "geometry/detect_units.h"
+#include "geometry/mesh_topology.h"
 #include "geometry/weld_vertices.h"
 #include "io/precheck_file.h"
 
@@ -130,12 +131,56 @@ TriMesh read_with_assimp(const std::filesystem::path& path, ImportReport& report
 
 }  // namespace
 
+std::string frame_source_name(FrameSource source) {
+  switch (source) {
+    case FrameSource::automatic: return "automatic";
+    case FrameSource::axes: return "axes";
+    case FrameSource::matrix: return "matrix";
+  }
+  return "?";
+}
+
+namespace {
+
+// The rotation from file axes to the head frame, by the request's source.
+FrameReport find_frame(const ImportRequest& request, const TriMesh& mesh, const SkinSelection& skin) {
+  FrameReport f;
+  f.source = request.frame_source;
+  const auto& path = request.path;
+  if (request.frame_source == FrameSource::axes) {
+    const auto rotation = head_from_file(request.frame);
+    if (!rotation)
+      throw Error("--up " + axis_name(request.frame.up) + " and --front " + axis_name(request.frame.front) +
+                  " must be perpendicular axes");
+    f.rotation = *rotation;
+    f.method = "given: --up " + axis_name(request.frame.up) + " --front " + axis_name(request.frame.front);
+  } else if (request.frame_source == FrameSource::matrix) {
+    const Eigen::Matrix3d& r = request.rotation;
+    if (!r.allFinite() || (r * r.transpose() - Eigen::Matrix3d::Identity()).norm() > 1e-4 || r.determinant() < 0)
+      throw Error("--frame-from: the matrix's 3x3 part is not a rotation (orthonormal rows, determinant +1)");
+    f.rotation = r;
+    f.method = "given: --frame-from";
+  } else {
+    try {
+      f.estimate = estimate_head_frame(mesh, skin.skin_faces);
+    } catch (const Error& e) {
+      if (!request.fall_back_to_file_axes) fail(path, e.what());
+      f.method = std::string("the file's axes (+Y up, +Z front): ") + e.what();
+      return f;
+    }
+    f.rotation = f.estimate->head_from_file;
+    f.method = f.estimate->method;
+  }
+  return f;
+}
+
+}  // namespace
+
 ImportResult import_mesh(const ImportRequest& request) {
   const auto& path = request.path;
-  const auto rotation = head_from_file(request.frame);
-  if (!rotation)
-    throw Error("--up " + axis_name(request.frame.up) + " and --front " +
-                axis_name(request.frame.front) + " must be perpendicular axes");
+  if (request.frame_source == FrameSource::axes && !head_from_file(request.frame))
+    throw Error("--up " + axis_name(request.frame.up) + " and --front " + axis_name(request.frame.front) +
+                " must be perpendicular axes");
 
   ImportResult result;
   ImportReport& report = result.report;
@@ -150,18 +195,31 @@ ImportResult import_mesh(const ImportRequest& request) {
   for (size_t i = 0; i < raw.vertices.size(); ++i)
     if (!raw.vertices[i].allFinite())
       fail(path, "vertex " + std::to_string(i) + " has a NaN or infinite coordinate");
+  if (!request.exclude_groups.empty()) {
+    const std::vector<char> excluded = faces_matching_groups(raw, request.exclude_groups);
+    std::vector<int> kept;
+    for (int f = 0; f < static_cast<int>(raw.faces.size()); ++f)
+      if (!excluded[f]) kept.push_back(f);
+    report.excluded_faces = static_cast<long long>(raw.faces.size() - kept.size());
+    if (kept.empty()) fail(path, "--exclude-group leaves no face");
+    raw = submesh(raw, kept);
+  }
 
   WeldResult welded = weld_vertices(raw);
   report.merged_vertices = welded.merged_vertices;
   report.degenerate_faces = welded.degenerate_faces;
   TriMesh& mesh = result.mesh = std::move(welded.mesh);
   if (mesh.faces.empty()) fail(path, "every face is degenerate (zero area)");
+  result.skin = select_skin(mesh);
 
-  for (auto& v : mesh.vertices) v = *rotation * v;
+  report.frame = find_frame(request, mesh, result.skin);
+  if (report.frame.source == FrameSource::automatic && !report.frame.estimate)
+    report.warnings.push_back(path.string() + ": orientation not found, " + report.frame.method);
+  for (auto& v : mesh.vertices) v = report.frame.rotation * v;
   if (request.units) {
     report.units = *request.units;
   } else {
-    const UnitGuess guess = detect_units(mesh);
+    const UnitGuess guess = detect_units(submesh(mesh, result.skin.skin_faces));
     report.units = guess.unit;
     report.units_detected = true;
     report.head_breadth_m = guess.head_breadth_m;
@@ -172,6 +230,7 @@ ImportResult import_mesh(const ImportRequest& request) {
   }
   const double scale = metres_per_unit(report.units);
   for (auto& v : mesh.vertices) v *= scale;
+  for (auto& p : result.skin.left_out) p.area *= scale * scale;
   return result;
 }
 

@@ -75,9 +75,12 @@ cli_test(preprocess.synthetic 0 "roots: [0-9]+ .*wrote" 60
 cli_test(preprocess.scan_by_group_is_refused_when_unknown 2 "--scalp-group 'crown'.*Group" 20
          ${SCALP} preprocess --input ${LPS} --scalp-group crown --out ${PKG}/bad_group)
 set(bad_preprocess
-  "cube=no plausible scalp: top is flat=${BAD}/cube.obj"
-  "flat_plane=no plausible scalp: no rounded top=${BAD}/flat_plane.obj"
-  "sphere_10m=skull cap breadth 10 m.*--units=${BAD}/sphere_10m.obj --units m"
+  "cube=no plausible scalp: top is flat=${BAD}/cube.obj --up +Y --front +Z"
+  "flat_plane=no plausible scalp: no rounded top=${BAD}/flat_plane.obj --up +Y --front +Z"
+  "sphere_10m=skull cap breadth 10 m.*--units=${BAD}/sphere_10m.obj --units m --up +Y --front +Z"
+  "cube_automatic=cannot find the head's orientation: several mirror planes.*--up AXIS --front AXIS=${BAD}/cube.obj"
+  "sphere_automatic=cannot find the head's orientation: several mirror planes.*--up AXIS --front AXIS=${BAD}/sphere_10m.obj"
+  "one_axis_only=give both --up and --front=${LPS} --up +Y"
   "open_head=2 boundary loops=${BAD}/open_head.obj"
   "nonmanifold_head=non-manifold=${BAD}/nonmanifold_head.obj"
   "mask_not_image=mask_not_image.png: not a readable image=${LPS} --mask ${BAD}/mask_not_image.png"

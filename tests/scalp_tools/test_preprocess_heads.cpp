@@ -18,9 +18,12 @@ using namespace hairlod;
 
 namespace {
 
+// With the file's stated axes (+Y up, +Z front for these heads); the
+// automatic frame is compared against them below.
 PreprocessResult run(const std::filesystem::path& path, RootParams roots = {}) {
   PreprocessRequest req;
   req.import.path = path;
+  req.import.frame_source = FrameSource::axes;
   req.roots = roots;
   return preprocess(req);
 }
@@ -229,4 +232,31 @@ TEST(PreprocessHeads, UvMaskChoosesTheScalp) {
   EXPECT_EQ(white.separated.mesh.faces.size(), white.isolated.mesh.faces.size());
   req.scalp_override.mask = write_pgm("black.pgm", 0);
   EXPECT_THROW(preprocess(req), Error);
+}
+
+TEST(PreprocessHeads, AutomaticFrameGivesTheScalpOfTheStatedAxesWithinTwoPercent) {
+  struct Case {
+    std::filesystem::path path;
+    HeadFrame axes;
+  };
+  for (const Case& c : {Case{test::lee_perry_smith(), {}}, Case{test::human_zae(), {}},
+                        Case{test::synthetic_head_obj(), {}}, Case{test::bangs_head(), {{0, +1}, {1, -1}}}}) {
+    SCOPED_TRACE(c.path.filename().string());
+    ASSERT_TRUE(test::have(c.path));
+    PreprocessRequest stated;
+    stated.import.path = c.path;
+    stated.import.frame_source = FrameSource::axes;
+    stated.import.frame = c.axes;
+    stated.roots.count = 1000;
+    PreprocessRequest automatic = stated;
+    automatic.import.frame_source = FrameSource::automatic;
+    const PreprocessResult a = preprocess(automatic), s = preprocess(stated);
+    std::printf("%s: scalp %.1f cm2 automatic, %.1f cm2 with the stated axes (%+.2f%%)\n",
+                c.path.filename().c_str(), a.scalp_area_m2 * 1e4, s.scalp_area_m2 * 1e4,
+                100 * (a.scalp_area_m2 / s.scalp_area_m2 - 1));
+    EXPECT_NEAR(a.scalp_area_m2, s.scalp_area_m2, 0.02 * s.scalp_area_m2);
+    // The gates' landmark finder misfires on the bangs CT head (issue 13, open).
+    if (c.path != test::bangs_head())
+      for (const Gate& g : a.gates) EXPECT_TRUE(g.pass) << g.message();
+  }
 }

@@ -18,6 +18,7 @@ const std::filesystem::path& synthetic_package() {
   static const std::filesystem::path dir = [] {
     PreprocessRequest req;
     req.import.path = test::synthetic_head_obj();
+    req.import.frame_source = FrameSource::axes;  // the analytic surface is the referee, in the head's own frame
     req.roots.count = 5000;
     const PreprocessResult r = preprocess(req);
     const std::filesystem::path d = test::temp_dir("run_scene") / "package";

@@ -22,6 +22,9 @@ inline std::filesystem::path synthetic_head_obj() { return HAIRLOD_SYNTHETIC_HEA
 
 inline std::filesystem::path lee_perry_smith() { return shared_assets() / "heads/lee_perry_smith.obj"; }
 inline std::filesystem::path human_zae() { return assimp_models() / "Collada/human.zae"; }
+// The CT-captured head of the bangs groom (+X up, -Y front, millimetres) and the groom itself.
+inline std::filesystem::path bangs_head() { return shared_assets() / "grooms/Bangs_head.ply"; }
+inline std::filesystem::path bangs_groom() { return shared_assets() / "grooms/Bangs_100.hair"; }
 
 // ASSERT_TRUE(have(path)) fails with a message naming the path and the fix.
 inline ::testing::AssertionResult have(const std::filesystem::path& path) {

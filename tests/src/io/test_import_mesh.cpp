@@ -20,6 +20,7 @@ ImportResult load(const std::filesystem::path& path, std::optional<LengthUnit> u
   ImportRequest r;
   r.path = path;
   r.units = units;
+  r.frame_source = FrameSource::axes;
   r.frame = frame;
   return import_mesh(r);
 }

@@ -1,0 +1,29 @@
+#pragma once
+// Plausibility gates on a preprocessed head: each measure with its value, the
+// human range and the likely cause when outside it. Reported in the manifest
+// and as warnings; not yet enforced (the landmark finder misfires on the bangs
+// CT head: its nose, eyes and ears come out on the scalp). Landmarks are found on the isolated
+// head in the head frame, in units of the skull cap's breadth S below the
+// crown: the nose tip (most frontal point 0.5-1.3 S down), the eyes (most
+// frontal points 0.2 S either side of the midline, 0.12-0.32 S above the nose
+// tip) and the ears (outermost points either side, 0.55-1.0 S down).
+#include <string>
+#include <vector>
+
+#include "scalp_tools/preprocess.h"
+
+namespace hairlod {
+
+struct PlausibilityLimits {
+  double min_area_cm2 = 300, max_area_cm2 = 1400;  // adult scalps are 600-800 cm2
+  double min_share = 0.15, max_share = 0.6;        // scalp area over the isolated head's
+  double min_nose_clearance_m = 0.03;              // nose tip to the scalp
+  double min_eye_clearance_m = 0.01;
+  double min_ear_clearance_m = 0.005;
+  double max_drop_below_ears = 0.8;                // scalp's lowest point below the ears' mean height, in S
+  double max_hausdorff_m = 1.5e-3;                 // remeshed scalp to the input
+};
+
+std::vector<Gate> check_plausibility(const PreprocessResult& result, const PlausibilityLimits& limits = {});
+
+}  // namespace hairlod
