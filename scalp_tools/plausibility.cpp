@@ -1,6 +1,8 @@
 #include "scalp_tools/plausibility.h"
 
+#include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 #include "geometry/closest_on_triangle.h"
@@ -14,19 +16,66 @@ struct Landmarks {
   bool have_nose = false, have_eye[2] = {false, false}, have_ear[2] = {false, false};
 };
 
+// Points of the midline section (the plane x = crown.x cutting the faces),
+// every `step` along each cut segment.
+std::vector<Eigen::Vector3d> midline_section(const TriMesh& head, double x0, double step) {
+  std::vector<Eigen::Vector3d> out;
+  for (const auto& t : head.faces) {
+    Eigen::Vector3d ends[2];
+    int n = 0;
+    for (int k = 0; k < 3 && n < 2; ++k) {
+      const Eigen::Vector3d &a = head.vertices[t[k]], &b = head.vertices[t[(k + 1) % 3]];
+      if ((a.x() - x0) * (b.x() - x0) > 0 || a.x() == b.x()) continue;
+      ends[n++] = a + (x0 - a.x()) / (b.x() - a.x()) * (b - a);
+    }
+    if (n < 2) continue;
+    const int pieces = 1 + static_cast<int>((ends[1] - ends[0]).norm() / step);
+    for (int i = 0; i <= pieces; ++i) out.push_back(ends[0] + (ends[1] - ends[0]) * (double(i) / pieces));
+  }
+  return out;
+}
+
+// The nose tip: along the front silhouette of the midline section, binned
+// by height, the bin 0.4-1.3 S below the crown that stands out most in front
+// of the silhouette both 0.2 S above and 0.2 S below it (the chin stands out
+// only from the neck below it). Prominence, not the frontmost
+// point, so a head pitched back (forehead foremost) still finds it.
+std::optional<Eigen::Vector3d> nose_tip(const TriMesh& head, const HeadLandmarks& l) {
+  const double top = l.crown.y(), s = l.cap_breadth_m, bin = 0.02 * s;
+  const int bins = 100;  // 0 to 2 S
+  std::vector<std::optional<Eigen::Vector3d>> front(bins);
+  for (const auto& p : midline_section(head, l.crown.x(), 0.25 * bin)) {
+    const int i = static_cast<int>((top - p.y()) / bin);
+    if (i >= 0 && i < bins && (!front[i] || p.z() > front[i]->z())) front[i] = p;
+  }
+  const int reach = 10;  // 0.2 S
+  std::optional<Eigen::Vector3d> best;
+  double best_prominence = -1e300;
+  for (int i = 20; i <= 65 && i + reach < bins; ++i) {
+    if (!front[i] || !front[i - reach] || !front[i + reach]) continue;
+    const double prominence = front[i]->z() - std::max(front[i - reach]->z(), front[i + reach]->z());
+    if (prominence > best_prominence) best_prominence = prominence, best = front[i];
+  }
+  return best;
+}
+
 Landmarks find_landmarks(const TriMesh& head, const HeadLandmarks& l) {
   const double top = l.crown.y(), s = l.cap_breadth_m;
   Landmarks out;
+  // Ears: the outermost points either side 0.55-1.0 S down, when they stand
+  // out beyond the skull cap's half-breadth (a head without ears has none).
   for (const auto& v : head.vertices) {
     const double t = (top - v.y()) / s;
-    if (t > 0.5 && t < 1.3 && (!out.have_nose || v.z() > out.nose.z())) out.nose = v, out.have_nose = true;
     for (int side = 0; side < 2; ++side) {
-      const double sign = side ? -1.0 : 1.0;
-      if (t > 0.55 && t < 1.0 && (!out.have_ear[side] || sign * v.x() > sign * out.ear[side].x()))
+      const double out_x = (side ? -1.0 : 1.0) * (v.x() - l.crown.x());
+      if (t > 0.55 && t < 1.0 && out_x > 0.54 * s &&
+          (!out.have_ear[side] || out_x > (side ? -1.0 : 1.0) * (out.ear[side].x() - l.crown.x())))
         out.ear[side] = v, out.have_ear[side] = true;
     }
   }
-  if (!out.have_nose) return out;
+  const auto nose = nose_tip(head, l);
+  if (!nose) return out;
+  out.nose = *nose, out.have_nose = true;
   for (const auto& v : head.vertices) {
     const double above = (v.y() - out.nose.y()) / s;
     for (int side = 0; side < 2; ++side) {
@@ -49,7 +98,11 @@ Gate gate(std::string measure, double value, double low, double high, std::strin
 
 std::string Gate::message() const {
   std::ostringstream m;
-  m << measure << " " << value << " " << unit << " outside " << low << "-" << high << " " << unit << ": " << cause;
+  m << measure << " " << value << (unit.empty() ? "" : " ") << unit;
+  if (!std::isfinite(low)) m << " above " << high;
+  else if (!std::isfinite(high)) m << " below " << low;
+  else m << " outside " << low << "-" << high;
+  m << (unit.empty() ? "" : " ") << unit << ": " << cause;
   return m.str();
 }
 
@@ -71,16 +124,21 @@ std::vector<Gate> check_plausibility(const PreprocessResult& r, const Plausibili
     const std::string name = side ? "right" : "left";
     gates.push_back(gate(name + " eye to scalp", l.have_eye[side] ? distance_to_mesh(scalp, l.eye[side]) * 1e3 : 0.0,
                          lim.min_eye_clearance_m * 1e3, inf, "mm", face_cause));
-    gates.push_back(gate(name + " ear to scalp", l.have_ear[side] ? distance_to_mesh(scalp, l.ear[side]) * 1e3 : 0.0,
-                         lim.min_ear_clearance_m * 1e3, inf, "mm",
-                         "the scalp covers an ear: up is tilted (pass --up and --front) or the hairline is too low"));
+    if (l.have_ear[side])  // a head without ears (some scans and CT heads) has no ear gate
+      gates.push_back(gate(name + " ear to scalp", distance_to_mesh(scalp, l.ear[side]) * 1e3,
+                           lim.min_ear_clearance_m * 1e3, inf, "mm",
+                           "the scalp covers an ear: up is tilted (pass --up and --front) or the hairline is too low"));
   }
   double lowest = inf;
   for (const auto& v : scalp.vertices) lowest = std::min(lowest, v.y());
-  const double ears_y = 0.5 * (l.ear[0].y() + l.ear[1].y());
+  // Without ears, their usual height: 0.8 S below the crown.
+  const double ears_y = l.have_ear[0] && l.have_ear[1] ? 0.5 * (l.ear[0].y() + l.ear[1].y())
+                                                       : r.landmarks.crown.y() - 0.8 * s;
   gates.push_back(gate("scalp's lowest point below the ears", (ears_y - lowest) / s, -inf, lim.max_drop_below_ears,
                        "S", "the scalp runs down the neck onto a bust, garment or pedestal; pass --exclude-group or a scalp override"));
-  gates.push_back(gate("Hausdorff to the input", r.remeshed.hausdorff_m * 1e3, 0, lim.max_hausdorff_m * 1e3, "mm",
+  // A scalp asked for coarse (the paper's 104 triangles) strays by about its edge.
+  const double hausdorff_limit = std::max(lim.max_hausdorff_m, lim.hausdorff_per_edge * r.remeshed.target_edge_m);
+  gates.push_back(gate("Hausdorff to the input", r.remeshed.hausdorff_m * 1e3, 0, hausdorff_limit * 1e3, "mm",
                        "the remeshed scalp strays from the input: a coarser input than --edge-mm, try a smaller --edge-mm"));
   return gates;
 }

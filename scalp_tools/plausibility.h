@@ -1,12 +1,13 @@
 #pragma once
-// Plausibility gates on a preprocessed head: each measure with its value, the
-// human range and the likely cause when outside it. Reported in the manifest
-// and as warnings; not yet enforced (the landmark finder misfires on the bangs
-// CT head: its nose, eyes and ears come out on the scalp). Landmarks are found on the isolated
+// Plausibility gates on a preprocessed head, before anything is written: a
+// result outside human ranges is an error naming the measure, its value, the
+// range and the likely cause (the CLI's --force writes it anyway, with the
+// failures as warnings in the manifest). Landmarks are found on the isolated
 // head in the head frame, in units of the skull cap's breadth S below the
-// crown: the nose tip (most frontal point 0.5-1.3 S down), the eyes (most
-// frontal points 0.2 S either side of the midline, 0.12-0.32 S above the nose
-// tip) and the ears (outermost points either side, 0.55-1.0 S down).
+// crown: the nose tip (the most prominent point of the midline profile's
+// front 0.4-1.3 S down), the eyes (most frontal points 0.2 S either side of
+// the midline, 0.12-0.32 S above the nose tip) and the ears (outermost points
+// either side 0.55-1.0 S down, when they stand out beyond 0.54 S).
 #include <string>
 #include <vector>
 
@@ -21,7 +22,8 @@ struct PlausibilityLimits {
   double min_eye_clearance_m = 0.01;
   double min_ear_clearance_m = 0.005;
   double max_drop_below_ears = 0.8;                // scalp's lowest point below the ears' mean height, in S
-  double max_hausdorff_m = 1.5e-3;                 // remeshed scalp to the input
+  double max_hausdorff_m = 1.5e-3;                 // remeshed scalp to the input,
+  double hausdorff_per_edge = 0.6;                 // or this times the target edge when that is larger
 };
 
 std::vector<Gate> check_plausibility(const PreprocessResult& result, const PlausibilityLimits& limits = {});

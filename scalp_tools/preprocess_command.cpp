@@ -32,6 +32,7 @@ struct Options {
   double omit_depth = 0.9;
   std::string mask, group, face_list;
   bool report = false;
+  bool force = false;
   std::string format = "glb";
 };
 
@@ -122,6 +123,9 @@ void add_preprocess_command(CLI::App& app) {
   cmd->add_option("--format", o->format,
                   "glb (glTF 2.0 binary), gl (head.bin + head_layout.json for glBufferData/glVertexAttribPointer), or both")
       ->check(CLI::IsMember({"glb", "gl", "both"}))->capture_default_str();
+  cmd->add_flag("--force", o->force,
+                "Write the package even when a plausibility gate fails (scalp area, its share of the head, nose,\n"
+                "eyes and ears off the scalp, lowest point against the ears, Hausdorff); failures go to the manifest");
   cmd->add_flag("--report", o->report, "Also write DIR/quality.png: angle histograms, roots seen from the top and back");
   cmd->callback([o] {
     const bool builtin = o->input == "synthetic";
@@ -138,17 +142,21 @@ void add_preprocess_command(CLI::App& app) {
       if (!builtin) throw;
       rethrow_naming(e, input);
     }
-    // The gates are reported, not yet enforced: their landmark finder misfires
-    // on the bangs CT head (issue 13), so a refusal would stop a good head.
     std::vector<std::string> failed;
     for (const Gate& g : result.gates)
       if (!g.pass) failed.push_back(g.message());
+    if (!failed.empty() && !o->force) {
+      std::string all;
+      for (const auto& f : failed) all += (all.empty() ? "" : "; ") + f;
+      fail(builtin ? std::filesystem::path(kBuiltinHeadName) : input,
+           "implausible scalp, nothing written: " + all + " (--force writes it anyway)");
+    }
     nlohmann::json manifest = manifest_json(req, result);
-    for (const auto& f : failed) manifest["warnings"].push_back("plausibility gate failed: " + f);
+    for (const auto& f : failed) manifest["warnings"].push_back("written with --force: " + f);
     if (builtin) manifest["source"]["path"] = kBuiltinHeadName;
     write_package(o->out, result, manifest, {o->format != "gl", o->format != "glb"});
     for (const auto& w : result.imported.report.warnings) std::cerr << "warning: " << w << "\n";
-    for (const auto& f : failed) std::cerr << "warning: plausibility gate failed: " << f << "\n";
+    for (const auto& f : failed) std::cerr << "warning: written with --force: " << f << "\n";
     print_summary(manifest, o->out);
     if (o->report) {
       write_quality_report(o->out, result, manifest["source"]["path"].get<std::string>());

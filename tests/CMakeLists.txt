@@ -26,6 +26,7 @@ add_executable(hairlod_tests
   scalp_tools/test_groom_hairline.cpp
   scalp_tools/test_hausdorff.cpp
   scalp_tools/test_package.cpp
+  scalp_tools/test_plausibility.cpp
   scalp_tools/test_preprocess_heads.cpp
   scalp_tools/test_root_uniformity.cpp
   sim/test_guide_interpolation.cpp

@@ -5,6 +5,7 @@ set(HAIRSIM $<TARGET_FILE:hairsim>)
 set(BAD ${CMAKE_CURRENT_BINARY_DIR}/bad_inputs)
 set(INVALID ${HAIRLOD_ASSIMP_MODELS}/invalid)
 set(LPS ${HAIRLOD_ASSETS_DEFAULT}/heads/lee_perry_smith.obj)
+set(BANGS ${HAIRLOD_ASSETS_DEFAULT}/grooms/Bangs_head.ply)
 
 # cli_test(NAME CODE REGEX SECONDS COMMAND...)
 function(cli_test name code regex seconds)
@@ -81,6 +82,7 @@ set(bad_preprocess
   "cube_automatic=cannot find the head's orientation: several mirror planes.*--up AXIS --front AXIS=${BAD}/cube.obj"
   "sphere_automatic=cannot find the head's orientation: several mirror planes.*--up AXIS --front AXIS=${BAD}/sphere_10m.obj"
   "one_axis_only=give both --up and --front=${LPS} --up +Y"
+  "wrong_front=implausible scalp, nothing written: nose tip to scalp [0-9.e-]+ mm below 30 mm: the scalp covers the face.*--force=${BANGS} --up +X --front +Z"
   "open_head=2 boundary loops=${BAD}/open_head.obj"
   "nonmanifold_head=non-manifold=${BAD}/nonmanifold_head.obj"
   "mask_not_image=mask_not_image.png: not a readable image=${LPS} --mask ${BAD}/mask_not_image.png"
@@ -212,3 +214,18 @@ cli_test(hairsim.bench_table1_quick 0 "100 clusters SC\\+HC fast.*wrote" 120
 set_tests_properties(cli.hairsim.bench_table1_quick PROPERTIES FIXTURES_REQUIRED table1_package)
 cli_test(hairsim.bench_stability_quick 0 "wrote" 120
          ${HAIRSIM} bench stability --quick --out ${PKG}/stability)
+
+# --force writes a package a gate refused, the failure as a warning in its manifest.
+cli_test(preprocess.force_writes_with_the_warning 0 "wrote the package.*warning: written with --force: nose tip" 60
+         ${SCALP} preprocess --input ${BANGS} --up +X --front +Z --roots 500 --force --out ${PKG}/forced)
+# The issue's case: the bangs CT head with no flags at all.
+cli_test(preprocess.bangs_head_without_flags 0 "frame|wrote the package" 60
+         ${SCALP} preprocess --input ${BANGS} --roots 500 --out ${PKG}/bangs)
+# The frame: automatic by default, or given whole.
+cli_test(inspect.automatic_frame 0 "frame: +automatic: mirror-symmetry plane.*confidence" 30 ${SCALP} inspect ${LPS})
+cli_test(inspect.frame_from_matrix 0 "frame: +given: --frame-from" 30
+         ${SCALP} inspect ${LPS} --frame-from "1,0,0, 0,0,1, 0,-1,0")
+cli_test(inspect.frame_from_not_a_rotation 2 "not a rotation" 30 ${SCALP} inspect ${LPS} --frame-from "1,0,0,0,2,0,0,0,1")
+cli_test(inspect.frame_from_wrong_count 2 "expected 9 \\(3x3\\) or 16" 30 ${SCALP} inspect ${LPS} --frame-from "1,0,0")
+cli_test(inspect.sphere_falls_back_to_file_axes 0 "warning: .*orientation not found, the file's axes" 30
+         ${SCALP} inspect ${BAD}/sphere_10m.obj)

@@ -255,8 +255,6 @@ TEST(PreprocessHeads, AutomaticFrameGivesTheScalpOfTheStatedAxesWithinTwoPercent
                 c.path.filename().c_str(), a.scalp_area_m2 * 1e4, s.scalp_area_m2 * 1e4,
                 100 * (a.scalp_area_m2 / s.scalp_area_m2 - 1));
     EXPECT_NEAR(a.scalp_area_m2, s.scalp_area_m2, 0.02 * s.scalp_area_m2);
-    // The gates' landmark finder misfires on the bangs CT head (issue 13, open).
-    if (c.path != test::bangs_head())
-      for (const Gate& g : a.gates) EXPECT_TRUE(g.pass) << g.message();
+    for (const Gate& g : a.gates) EXPECT_TRUE(g.pass) << g.message();
   }
 }
