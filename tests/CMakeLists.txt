@@ -25,6 +25,7 @@ add_executable(hairlod_tests
   scalp_tools/test_inspect_json.cpp
   scalp_tools/test_groom_hairline.cpp
   scalp_tools/test_hausdorff.cpp
+  scalp_tools/test_helper_geometry.cpp
   scalp_tools/test_package.cpp
   scalp_tools/test_plausibility.cpp
   scalp_tools/test_preprocess_heads.cpp

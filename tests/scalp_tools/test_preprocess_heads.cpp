@@ -11,6 +11,7 @@
 #include "core/error.h"
 #include "geometry/mesh_topology.h"
 #include "geometry/triangle_quality.h"
+#include "io/write_obj.h"
 #include "support/test_paths.h"
 #include "synth/synthetic_head.h"
 
@@ -256,5 +257,43 @@ TEST(PreprocessHeads, AutomaticFrameGivesTheScalpOfTheStatedAxesWithinTwoPercent
                 100 * (a.scalp_area_m2 / s.scalp_area_m2 - 1));
     EXPECT_NEAR(a.scalp_area_m2, s.scalp_area_m2, 0.02 * s.scalp_area_m2);
     for (const Gate& g : a.gates) EXPECT_TRUE(g.pass) << g.message();
+  }
+}
+
+TEST(PreprocessHeads, TurnedAndRescaledFilesGiveTheSameScalpWithNoFlags) {
+  // End to end through files: each head written turned by a seeded random
+  // rotation and in a random unit, preprocessed with no flags.
+  std::mt19937 rng(29);
+  std::normal_distribution<double> g;
+  std::uniform_int_distribution<int> pick_unit(0, 4);
+  for (const auto& path : {test::lee_perry_smith(), test::human_zae(), test::synthetic_head_obj(), test::bangs_head()}) {
+    SCOPED_TRACE(path.filename().string());
+    ASSERT_TRUE(test::have(path));
+    PreprocessRequest plain;
+    plain.import.path = path;
+    plain.roots.count = 1000;
+    const PreprocessResult base = preprocess(plain);
+    const auto dir = test::temp_dir(path.stem().string());
+    for (int trial = 0; trial < 3; ++trial) {
+      const Eigen::Matrix3d turn = Eigen::Quaterniond(g(rng), g(rng), g(rng), g(rng)).normalized().toRotationMatrix();
+      const LengthUnit unit = kAllUnits[pick_unit(rng)];
+      TriMesh turned = base.imported.mesh;  // metres, head frame
+      turned.corner_uv.clear();
+      for (auto& v : turned.vertices) v = turn * v / metres_per_unit(unit);
+      const auto file = dir / ("turned_" + std::to_string(trial) + ".obj");
+      write_obj(turned, file);
+      PreprocessRequest req = plain;
+      req.import.path = file;
+      const PreprocessResult r = preprocess(req);
+      EXPECT_EQ(r.imported.report.units, unit);
+      EXPECT_NEAR(r.scalp_area_m2, base.scalp_area_m2, 0.02 * base.scalp_area_m2) << "trial " << trial;
+      // The frame found maps the turned file back onto the unturned head frame.
+      const Eigen::Matrix3d back = r.imported.report.frame.rotation * turn;
+      EXPECT_GT(back(1, 1), std::cos(5 * 3.14159265358979 / 180)) << "trial " << trial;
+      EXPECT_GT(back(2, 2), std::cos(5 * 3.14159265358979 / 180)) << "trial " << trial;
+      std::printf("%s turn %d (%s): scalp %.1f cm2 against %.1f, up off by %.2f deg\n", path.filename().c_str(), trial,
+                  unit_name(unit).c_str(), r.scalp_area_m2 * 1e4, base.scalp_area_m2 * 1e4,
+                  std::acos(std::min(1.0, back(1, 1))) * 180 / 3.14159265358979);
+    }
   }
 }
