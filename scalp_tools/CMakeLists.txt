@@ -23,7 +23,10 @@ add_library(scalp_tools_commands STATIC
   poisson_disk.cpp
   plausibility.cpp
   preprocess.cpp
+  batch_command.cpp
+  contact_sheet.cpp
   preprocess_command.cpp
+  preprocess_options.cpp
   quality_report.cpp
   render_command.cpp
   root_uniformity.cpp

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "geometry/mesh_topology.h"
 #include "core/sha256.h"
 #include "core/version.h"
 #include "gl/write_gl_raw.h"
@@ -67,7 +68,7 @@ nlohmann::json manifest_json(const PreprocessRequest& req, const PreprocessResul
       {"frame", frame_json(r.imported.report)},
       {"left_out", left_out_json(r.imported)},
       {"plausibility", gates_json(r.gates)},
-      {"source", {{"path", std::filesystem::absolute(req.import.path).string()},
+      {"source", {{"path", req.import.path.string()},
                   {"sha256", sha256_file_hex(req.import.path)},
                   {"units", unit_name(r.imported.report.units)},
                   {"units_detected", r.imported.report.units_detected}}},
@@ -126,7 +127,8 @@ void write_package(const std::filesystem::path& dir, const PreprocessResult& r, 
   const fs::path staging = target.string() + ".partial-" + std::to_string(::getpid());
   fs::remove_all(staging, ec);
   try {
-    GlPrimitive head = triangle_mesh_primitive("head", r.imported.mesh);
+    // The skin only: helper pieces (eyes, a hair-proxy shell, cubes) are no collider.
+    GlPrimitive head = triangle_mesh_primitive("head", submesh(r.imported.mesh, r.imported.skin.skin_faces));
     GlPrimitive scalp = triangle_mesh_primitive("scalp", r.remeshed.mesh);
     scalp.colour[0] = 0.35f, scalp.colour[1] = 0.22f, scalp.colour[2] = 0.12f;
     head.colour[0] = 0.85f, head.colour[1] = 0.68f, head.colour[2] = 0.58f;

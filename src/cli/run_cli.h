@@ -10,10 +10,18 @@
 
 namespace hairlod {
 
+// Thrown by a command that has reported its outcome itself and ends with this status
+// (batch: 1 when some heads failed).
+struct ExitWith {
+  int code;
+};
+
 inline int run_cli(CLI::App& app, int argc, char** argv) {
   try {
     app.parse(argc, argv);
     return 0;
+  } catch (const ExitWith& e) {
+    return e.code;
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {

@@ -235,3 +235,12 @@ ImportResult import_mesh(const ImportRequest& request) {
 }
 
 }  // namespace hairlod
+
+namespace hairlod {
+
+bool mesh_extension_supported(const std::filesystem::path& path) {
+  const std::string ext = path.extension().string();
+  return !ext.empty() && Assimp::Importer().IsExtensionSupported(ext);
+}
+
+}  // namespace hairlod

@@ -69,4 +69,7 @@ struct ImportResult {
 // orientation is ambiguous (the message names the flags to pass).
 ImportResult import_mesh(const ImportRequest& request);
 
+// Whether some assimp importer reads files with this path's extension.
+bool mesh_extension_supported(const std::filesystem::path& path);
+
 }  // namespace hairlod

@@ -229,3 +229,16 @@ cli_test(inspect.frame_from_not_a_rotation 2 "not a rotation" 30 ${SCALP} inspec
 cli_test(inspect.frame_from_wrong_count 2 "expected 9 \\(3x3\\) or 16" 30 ${SCALP} inspect ${LPS} --frame-from "1,0,0")
 cli_test(inspect.sphere_falls_back_to_file_axes 0 "warning: .*orientation not found, the file's axes" 30
          ${SCALP} inspect ${BAD}/sphere_10m.obj)
+
+# batch: one package per head, failures listed and never stopping the rest
+# (exit 1), then resumed (the finished head skipped) and sharded.
+cli_test(batch.first_run 1 "3 heads in this shard, 2 failed.*contact_sheet.png.*failed: missing_obj.*failed: sphere_10m_obj.*head_obj: ok" 120
+         ${SCALP} batch ${BAD}/batch/heads.txt --out ${PKG}/batch --roots 2000)
+cli_test(batch.resumed 1 "head_obj: done-earlier" 60 ${SCALP} batch ${BAD}/batch/heads.txt --out ${PKG}/batch --roots 2000 --no-sheet)
+cli_test(batch.other_options_rerun 0 "1 heads in this shard, 0 failed.*head_obj: ok" 60
+         ${SCALP} batch ${BAD}/batch/heads.txt --out ${PKG}/batch --roots 1000 --shard 1/3 --no-sheet)
+cli_test(batch.bad_shard 2 "--shard '4/3'" 10 ${SCALP} batch ${BAD}/batch/heads.txt --out ${PKG}/batch --shard 4/3)
+set_tests_properties(cli.batch.first_run cli.batch.resumed cli.batch.other_options_rerun cli.batch.bad_shard
+                     PROPERTIES FIXTURES_REQUIRED bad_inputs RESOURCE_LOCK batch_packages)
+set_tests_properties(cli.batch.resumed PROPERTIES DEPENDS cli.batch.first_run)
+set_tests_properties(cli.batch.other_options_rerun PROPERTIES DEPENDS cli.batch.resumed)

@@ -36,3 +36,8 @@ nb=$(awk -v t="$top" '/^f / { split($2, a, "/"); split($3, b, "/"); split($4, c,
 # Masks: not an image, and an image too small to paint a scalp on.
 echo "not an image" > "$dir/mask_not_image.png"
 printf 'P5\n4 4\n255\n' > "$dir/mask_4x4.pgm" && head -c 16 /dev/zero | tr '\0' '\377' >> "$dir/mask_4x4.pgm"
+
+# A batch: the synthetic head beside a sphere (no orientation) and a missing file.
+mkdir -p "$dir/batch"
+cp "$head" "$dir/batch/head.obj"
+printf '# two heads and a missing file\nhead.obj\n\n../sphere_10m.obj\nmissing.obj\n' > "$dir/batch/heads.txt"
