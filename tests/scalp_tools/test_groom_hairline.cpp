@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "geometry/closest_on_triangle.h"
+#include "geometry/hairline_model.h"
 #include "io/read_hair.h"
 #include "scalp_tools/preprocess.h"
 #include "support/test_paths.h"
@@ -31,7 +32,13 @@ RootCount count_roots(const PreprocessResult& r, const HairStrands& groom) {
     const double to_head = distance_to_mesh(r.imported.mesh, p);
     if (to_head > 3e-3) continue;
     ++c.near_head;
-    c.on_scalp += distance_to_mesh(r.remeshed.mesh, p) <= to_head + slack;
+    const double to_scalp = distance_to_mesh(r.remeshed.mesh, p);
+    c.on_scalp += to_scalp <= to_head + slack;
+    if (to_scalp > to_head + slack)  // where the hairline model misses: depth below the crown, azimuth, margin
+      std::printf("  off the scalp: depth %.3f S, azimuth %.0f deg, hairline margin %.3f S, %.1f mm from the scalp\n",
+                  (r.landmarks.crown.y() - p.y()) / r.landmarks.cap_breadth_m,
+                  std::atan2(p.x() - r.landmarks.crown.x(), p.z() - r.landmarks.crown.z()) * 180 / 3.14159265358979,
+                  hairline_margin(HairlineParams{}, r.landmarks, p), to_scalp * 1e3);
   }
   return c;
 }
@@ -53,7 +60,6 @@ TEST(GroomHairline, BangsRootsLieOnTheScalpFoundWithNoFlags) {
   flags.import.frame_source = FrameSource::axes;
   flags.import.frame = {{0, +1}, {1, -1}};
   const RootCount f = count_roots(preprocess(flags), groom);
-
   std::printf("bangs roots within 3 mm of the head on the scalp: automatic %d of %d (%.1f%%), "
               "--up +X --front -Y %d of %d (%.1f%%)\n",
               a.on_scalp, a.near_head, 100.0 * a.on_scalp / a.near_head, f.on_scalp, f.near_head,
@@ -63,10 +69,14 @@ TEST(GroomHairline, BangsRootsLieOnTheScalpFoundWithNoFlags) {
   EXPECT_NEAR(a.near_head, f.near_head, 2);
 }
 
-// The issue's target (issue 13): 98 % of those roots on the scalp. Not met
-// yet: 85.7 % automatic, 88.3 % with the stated axes; the hairline model's
-// forehead depth (0.45 S) is too far back for this groom's bangs. Enable once
-// the hairline is fitted.
+// The issue's target (issue 13): 98 % of those roots on the scalp. Not met:
+// 85.7 % automatic, 88.3 % with the stated axes. The roots left off sit at
+// the temples (azimuth 40-75 deg, 0.63-0.9 S down) and behind where ears
+// would be (100-125 deg): the hairline model's ear notch is too wide and its
+// temples too high for this groom. Measured: shape exponent 2 with an 8 deg
+// notch gives 76 of 77, but takes the scan's scalp to 933 cm2 (Hausdorff
+// 3.7 mm) and the synthetic head's ears to 4.8 mm of the scalp, so the model
+// needs a real fit (temples and sideburns), not new constants. Enable then.
 TEST(GroomHairline, DISABLED_BangsRootsNearTheHeadAreNinetyEightPercentOnTheScalp) {
   ASSERT_TRUE(test::have(test::bangs_head()));
   const HairStrands groom = read_hair(test::bangs_groom());
