@@ -24,6 +24,7 @@ add_library(scalp_tools_commands STATIC
   plausibility.cpp
   preprocess.cpp
   batch_command.cpp
+  character_helpers.cpp
   contact_sheet.cpp
   preprocess_command.cpp
   preprocess_options.cpp
@@ -33,6 +34,7 @@ add_library(scalp_tools_commands STATIC
   separate_scalp.cpp
   study_roots.cpp
   study_roots_command.cpp
+  variant_command.cpp
   synth_head_command.cpp
 )
 target_include_directories(scalp_tools_commands PUBLIC ${PROJECT_SOURCE_DIR})

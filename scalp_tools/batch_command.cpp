@@ -54,7 +54,7 @@ std::vector<Head> list_heads(const fs::path& source) {
   if (fs::is_directory(source)) {
     for (const auto& e : fs::recursive_directory_iterator(source))
       if (e.is_regular_file() && mesh_extension_supported(e.path()))
-        heads.push_back({e.path(), package_name(fs::relative(e.path(), source))});
+        heads.push_back({e.path(), package_name(e.path().lexically_relative(source))});
   } else {
     std::ifstream in(source);
     if (!in) fail(source, "cannot open the list of heads (a folder or a text file of paths)");

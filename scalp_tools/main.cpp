@@ -10,6 +10,7 @@
 #include "scalp_tools/preprocess_command.h"
 #include "scalp_tools/render_command.h"
 #include "scalp_tools/study_roots_command.h"
+#include "scalp_tools/variant_command.h"
 #include "scalp_tools/synth_head_command.h"
 
 int main(int argc, char** argv) {
@@ -28,5 +29,6 @@ int main(int argc, char** argv) {
   hairlod::add_render_command(app);
   hairlod::add_study_roots_command(app);
   hairlod::add_synth_head_command(app);
+  hairlod::add_variant_command(app);
   return hairlod::run_cli(app, argc, argv);
 }
