@@ -322,7 +322,7 @@ FrameEstimate estimate_head_frame(const TriMesh& mesh, const std::vector<int>& f
   }
   const Vec n = sym.best.n;
 
-  // Starts: both ways along the two principal axes of the surface within the plane.
+  // The surface's principal axes within the plane, and its detail.
   const SurfaceSamples dense = sample_surface_uniform(skin, {}, 4 * params.samples, 2);
   std::vector<Vec> in_plane;
   for (const auto& p : dense.point) in_plane.push_back(p - n.dot(p) * n);

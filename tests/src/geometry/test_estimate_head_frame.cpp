@@ -126,3 +126,31 @@ TEST(EstimateHeadFrame, SpheresEggsAndCutHeadsAreRefusedNamingTheFlags) {
     if (scan.vertices[scan.faces[f][0]].y() > top - 0.09) cap.push_back(f);
   expect_refused(submesh(scan, cap), "scan cut at the brow");
 }
+
+TEST(EstimateHeadFrame, NoisySurfacesKeepTheirFrameOrAreRefused) {
+  // Scan noise: every vertex moved by seeded Gaussian noise of 1 mm (per
+  // axis). The real heads keep their frame; the synthetic head, mirror-
+  // symmetric front to back but for its nose, ears and neck, may be refused
+  // (its planes become alike under the noise), but never turned wrong.
+  std::mt19937 rng(5);
+  std::normal_distribution<double> noise(0.0, 1e-3);
+  for (const Head& h : heads()) {
+    SCOPED_TRACE(h.name);
+    ASSERT_TRUE(test::have(h.path));
+    TriMesh mesh = file_mesh(h.path);
+    const double metre = h.name == "bangs" ? 1000 : 1;  // the bangs head is in millimetres
+    const FrameEstimate clean = estimate_head_frame(mesh);
+    for (auto& v : mesh.vertices) v += metre * Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
+    try {
+      const FrameEstimate noisy = estimate_head_frame(mesh);
+      const double up = angle_deg(noisy.head_from_file.row(1), clean.head_from_file.row(1));
+      const double front = angle_deg(noisy.head_from_file.row(2), clean.head_from_file.row(2));
+      std::printf("%s with 1 mm noise: up %.2f deg, front %.2f deg from the clean frame\n", h.name.c_str(), up, front);
+      EXPECT_LT(up, 5.0);
+      EXPECT_LT(front, 5.0);
+    } catch (const Error& e) {
+      std::printf("%s with 1 mm noise: refused: %s\n", h.name.c_str(), e.what());
+      EXPECT_EQ(h.name, "synthetic") << "a real head refused under 1 mm noise";
+    }
+  }
+}
