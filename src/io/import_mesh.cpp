@@ -164,8 +164,13 @@ FrameReport find_frame(const ImportRequest& request, const TriMesh& mesh, const 
     try {
       f.estimate = estimate_head_frame(mesh, skin.skin_faces);
     } catch (const Error& e) {
-      if (!request.fall_back_to_file_axes) fail(path, e.what());
-      f.method = std::string("the file's axes (+Y up, +Z front): ") + e.what();
+      std::string why = e.what();
+      if (!skin.left_out.empty())  // the wrong piece may have been taken for the skin
+        why += "; the skin was taken to be the largest of " + std::to_string(skin.left_out.size() + 1) +
+               " pieces (" + std::to_string(skin.skin_faces.size()) + " faces): if that is a pedestal, a floor or " +
+               "clothing, drop it with --exclude-group";
+      if (!request.fall_back_to_file_axes) fail(path, why);
+      f.method = "the file's axes (+Y up, +Z front): " + why;
       return f;
     }
     f.rotation = f.estimate->head_from_file;

@@ -5,6 +5,7 @@
 // 2 % of its area, with no flags, and lists every helper as left out.
 #include <gtest/gtest.h>
 
+#include "core/error.h"
 #include "io/write_obj.h"
 #include "scalp_tools/character_helpers.h"
 #include "scalp_tools/preprocess.h"
@@ -67,4 +68,43 @@ TEST(HelperGeometry, CharacterExportsGiveTheBareHeadsScalp) {
       }
     for (const Gate& g : dressed.gates) EXPECT_TRUE(g.pass) << g.message();
   }
+}
+
+TEST(HelperGeometry, APedestalLargerThanTheHeadIsNamedAndCanBeExcluded) {
+  // A bust on a plinth exported as two pieces, the plinth the larger: the
+  // largest piece is no head, so the run stops naming --exclude-group, and
+  // excluding the plinth's group gives the bare head's scalp.
+  const auto dir = test::temp_dir("pedestal");
+  PreprocessRequest bare_request;
+  bare_request.import.path = test::synthetic_head_obj();
+  bare_request.roots.count = 1000;
+  const PreprocessResult bare = preprocess(bare_request);
+  TriMesh bust = bare.imported.mesh;
+  bust.parts = {{"skin", ""}};
+  bust.face_part.assign(bust.faces.size(), 0);
+  bust.corner_uv.clear();
+  TriMesh plinth;
+  for (int i = 0; i < 8; ++i)
+    plinth.vertices.emplace_back((i & 1 ? 0.25 : -0.25), -0.2 - (i >> 1 & 1 ? 0.5 : 0.0), (i >> 2 & 1 ? 0.25 : -0.25));
+  plinth.faces = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
+                  {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+  const int base = static_cast<int>(bust.vertices.size());
+  bust.parts.push_back({"Plinth", ""});
+  bust.vertices.insert(bust.vertices.end(), plinth.vertices.begin(), plinth.vertices.end());
+  for (const auto& f : plinth.faces) bust.faces.push_back(f + Eigen::Vector3i::Constant(base)), bust.face_part.push_back(1);
+  write_obj(bust, dir / "bust.obj");
+
+  PreprocessRequest req = bare_request;
+  req.import.path = dir / "bust.obj";
+  try {
+    preprocess(req);
+    ADD_FAILURE() << "a plinth taken for the head gave no error";
+  } catch (const Error& e) {
+    std::printf("bust on a plinth: %s\n", e.what());
+    EXPECT_NE(std::string(e.what()).find("--exclude-group"), std::string::npos);
+  }
+  req.import.exclude_groups = {"Plin*"};
+  const PreprocessResult r = preprocess(req);
+  EXPECT_NEAR(r.scalp_area_m2, bare.scalp_area_m2, 0.02 * bare.scalp_area_m2);
+  EXPECT_EQ(r.imported.report.excluded_faces, 12);
 }
