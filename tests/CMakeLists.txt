@@ -20,6 +20,7 @@ add_executable(hairlod_tests
   src/geometry/test_mesh_topology.cpp
   src/geometry/test_weld_vertices.cpp
   src/io/test_import_mesh.cpp
+  src/io/test_read_hair.cpp
   src/render/test_render_scene.cpp
   src/synth/test_synthetic_head.cpp
   scalp_tools/test_inspect_json.cpp
