@@ -73,10 +73,13 @@ TEST(GroomHairline, BangsRootsLieOnTheScalpFoundWithNoFlags) {
 // 85.7 % automatic, 88.3 % with the stated axes. The roots left off sit at
 // the temples (azimuth 40-75 deg, 0.63-0.9 S down) and behind where ears
 // would be (100-125 deg): the hairline model's ear notch is too wide and its
-// temples too high for this groom. Measured: shape exponent 2 with an 8 deg
-// notch gives 76 of 77, but takes the scan's scalp to 933 cm2 (Hausdorff
-// 3.7 mm) and the synthetic head's ears to 4.8 mm of the scalp, so the model
-// needs a real fit (temples and sideburns), not new constants. Enable then.
+// temples too high for this groom. Measured: shape exponent 2 alone gives
+// 72 of 77 but the scan's remeshed scalp then strays 3.3 mm from its input
+// (866 cm2); with an 8 deg ear notch as well, 76 of 77, but the scan's scalp
+// is 933 cm2 (Hausdorff 3.7 mm) and the synthetic head's ears come within
+// 4.8 mm of the scalp. Without the notch on this earless head (q 2), 76 of 77.
+// The model needs a real fit (temples, sideburns, a notch where ears are),
+// not new constants. Enable then.
 TEST(GroomHairline, DISABLED_BangsRootsNearTheHeadAreNinetyEightPercentOnTheScalp) {
   ASSERT_TRUE(test::have(test::bangs_head()));
   const HairStrands groom = read_hair(test::bangs_groom());
