@@ -1,7 +1,9 @@
 #pragma once
 // Nearest point within a radius, over a fixed set of points binned into a
-// dense uniform grid of cells as wide as that radius over their bounds
-// (3x3x3 cells per query). Meant for points spread over a few dozen radii.
+// dense uniform grid over their bounds (3x3x3 cells per query). Cells are as
+// wide as the radius, or wider where the points spread over more than 128
+// radii, so the grid never holds more than 129^3 cells (a hostile file with
+// two specks a kilometre apart costs no memory).
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -15,7 +17,8 @@ class PointGrid {
   PointGrid(const std::vector<Eigen::Vector3d>& points, double radius) : points_(points), radius_(radius) {
     const Bounds3 b = bounds(points);
     origin_ = b.min;
-    for (int k = 0; k < 3; ++k) dims_[k] = std::clamp(static_cast<int>(b.extent()[k] / radius) + 1, 1, 1024);
+    cell_ = std::max(radius, b.extent().maxCoeff() / 128);
+    for (int k = 0; k < 3; ++k) dims_[k] = std::clamp(static_cast<int>(b.extent()[k] / cell_) + 1, 1, 129);
     std::vector<int> count(static_cast<size_t>(dims_[0]) * dims_[1] * dims_[2] + 1, 0);
     for (const auto& p : points) ++count[index(cell(p)) + 1];
     for (size_t i = 1; i < count.size(); ++i) count[i] += count[i - 1];
@@ -46,7 +49,7 @@ class PointGrid {
   Eigen::Vector3i cell(const Eigen::Vector3d& p) const {
     Eigen::Vector3i c;
     for (int k = 0; k < 3; ++k)
-      c[k] = static_cast<int>(std::clamp(std::floor((p[k] - origin_[k]) / radius_), -2.0, dims_[k] + 1.0));
+      c[k] = static_cast<int>(std::clamp(std::floor((p[k] - origin_[k]) / cell_), -2.0, dims_[k] + 1.0));
     return c;
   }
   size_t index(const Eigen::Vector3i& c) const {
@@ -54,7 +57,7 @@ class PointGrid {
                dims_[2] + std::clamp(c.z(), 0, dims_[2] - 1);
   }
   const std::vector<Eigen::Vector3d>& points_;
-  double radius_;
+  double radius_, cell_ = 1;
   Eigen::Vector3d origin_;
   int dims_[3] = {1, 1, 1};
   std::vector<int> start_, order_;

@@ -148,11 +148,7 @@ FrameReport find_frame(const ImportRequest& request, const TriMesh& mesh, const 
   f.source = request.frame_source;
   const auto& path = request.path;
   if (request.frame_source == FrameSource::axes) {
-    const auto rotation = head_from_file(request.frame);
-    if (!rotation)
-      throw Error("--up " + axis_name(request.frame.up) + " and --front " + axis_name(request.frame.front) +
-                  " must be perpendicular axes");
-    f.rotation = *rotation;
+    f.rotation = *head_from_file(request.frame);  // perpendicular: checked before the file was read
     f.method = "given: --up " + axis_name(request.frame.up) + " --front " + axis_name(request.frame.front);
   } else if (request.frame_source == FrameSource::matrix) {
     const Eigen::Matrix3d& r = request.rotation;
@@ -238,10 +234,6 @@ ImportResult import_mesh(const ImportRequest& request) {
   for (auto& p : result.skin.left_out) p.area *= scale * scale;
   return result;
 }
-
-}  // namespace hairlod
-
-namespace hairlod {
 
 bool mesh_extension_supported(const std::filesystem::path& path) {
   const std::string ext = path.extension().string();

@@ -154,3 +154,11 @@ TEST(EstimateHeadFrame, NoisySurfacesKeepTheirFrameOrAreRefused) {
     }
   }
 }
+
+TEST(EstimateHeadFrame, TwoSpecksAKilometreApartAreRefusedCheaply) {
+  // A tiny surface spread far: the point grid must not grow with the spread.
+  TriMesh m;
+  m.vertices = {{0, 0, 0}, {1e-3, 0, 0}, {0, 1e-3, 0}, {1000, 0, 0}, {1000, 1e-3, 0}, {1000, 0, 1e-3}};
+  m.faces = {{0, 1, 2}, {3, 4, 5}};
+  EXPECT_THROW(estimate_head_frame(m), Error);
+}
