@@ -128,7 +128,7 @@ void add_run_command(CLI::App& app) {
         {"threads", scene_threads(scene)}};
     write_file_atomically(dir / "frames.bin", bin);
     write_file_atomically(dir / "frames.json", index.dump(2) + "\n");
-    write_file_atomically(dir / "scene.json", scene_to_json(scene).dump(2) + "\n");
+    write_file_atomically(dir / "scene.json", scene_to_json(scene, dir).dump(2) + "\n");
     std::fprintf(stderr, "hairsim run: %d strands x %d masses, %d frames in %.2f s on %d threads (%.3f ms per frame, "
                  "max %.3f), max stretch %.2f %%, %d renders; wrote %s\n", r.strands, r.masses_per_strand, r.frames,
                  r.timings.simulate_s, scene_threads(scene), 1e3 * r.timings.simulate_s / r.frames, r.timings.max_frame_ms, 100 * r.max_stretch,

@@ -455,12 +455,14 @@ Scene read_scene(const std::filesystem::path& file) {
   return parse_scene(j, file.parent_path(), file.string());
 }
 
-json scene_to_json(const Scene& s) {
+json scene_to_json(const Scene& s, const std::filesystem::path& written_in) {
   const HairSpec& h = s.hair;
   const ForcesSpec& f = s.forces;
   const CollisionSpec& c = s.collision;
   return {
-      {"package", s.package.string()},
+      {"package", written_in.empty()
+                      ? s.package.string()
+                      : s.package.lexically_relative(std::filesystem::absolute(written_in).lexically_normal()).string()},
       {"hair",
        {{"strands", h.strands},
         {"masses", h.masses},

@@ -194,8 +194,10 @@ Scene read_scene(const std::filesystem::path& file);
 // relative to; file_label: what error messages start with ("scene.json").
 Scene parse_scene(const nlohmann::json& j, const std::filesystem::path& base_dir, const std::string& file_label);
 
-// Every field, in the file's format (package as an absolute path), to record
-// the effective scene beside the outputs: parse_scene(scene_to_json(s)) == s.
-nlohmann::json scene_to_json(const Scene& scene);
+// Every field, in the file's format, to record the effective scene beside the
+// outputs. The package is written relative to `written_in` (the folder the
+// JSON goes to, so a recorded scene names no machine's path), or absolute when
+// that is empty: parse_scene(scene_to_json(s, dir), dir) == s.
+nlohmann::json scene_to_json(const Scene& scene, const std::filesystem::path& written_in = {});
 
 }  // namespace hairlod

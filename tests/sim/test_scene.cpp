@@ -120,6 +120,14 @@ TEST(Scene, RoundTripsThroughJson) {
   }
 }
 
+TEST(Scene, RecordedSceneNamesThePackageRelativeToItsFolder) {
+  Scene s = unusual_scene();
+  s.package = std::filesystem::absolute("build/demo/package").lexically_normal();
+  const json j = scene_to_json(s, "build/demo/shake");
+  EXPECT_EQ(j["package"].get<std::string>(), "../package");
+  EXPECT_EQ(parse_scene(j, "build/demo/shake", "scene.json"), s);
+}
+
 // Random scenes over every enum value and ranges of numbers (seeded).
 TEST(Scene, RandomScenesRoundTrip) {
   std::mt19937 rng(7);
