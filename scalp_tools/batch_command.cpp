@@ -123,6 +123,19 @@ std::optional<nlohmann::json> done_earlier(const fs::path& package, const std::s
   return std::nullopt;
 }
 
+// Every option's value as CLI11 writes a config file, but those that only say
+// where this run reads and writes: what a package's resume key depends on.
+std::string preprocess_options_text(const CLI::App& cmd) {
+  std::istringstream all(cmd.config_to_str(true, false));
+  std::string line, kept;
+  while (std::getline(all, line)) {
+    bool where = false;
+    for (const char* key : {"out=", "shard=", "no-sheet=", "LIST_OR_DIR="}) where |= line.rfind(key, 0) == 0;
+    if (!where) kept += line + "\n";
+  }
+  return kept;
+}
+
 Row run_one(const Head& h, const PreprocessOptions& o, const std::string& options_hash, const fs::path& out) {
   Row row{h, "ok", "", {}, 0};
   const auto start = SteadyClock::now();
@@ -133,10 +146,7 @@ Row run_one(const Head& h, const PreprocessOptions& o, const std::string& option
       row.manifest = *m;
       return row;
     }
-    nlohmann::json manifest = preprocess_to_package(o, request_from(o, h.path), h.path, out / h.name);
-    manifest["batch_key"] = key;
-    write_file_atomically(out / h.name / "manifest.json", manifest.dump(2) + "\n");
-    row.manifest = manifest;
+    row.manifest = preprocess_to_package(o, request_from(o, h.path), h.path, out / h.name, {{"batch_key", key}}).manifest;
   } catch (const std::exception& e) {  // one head's failure never stops the rest
     row.status = "failed";
     row.reason = e.what();
@@ -168,10 +178,10 @@ void add_batch_command(CLI::App& app) {
   cmd->add_option("--shard", o->shard, "I/N: this run's share of the heads")->capture_default_str();
   cmd->add_flag("--no-sheet", o->no_sheet, "No contact sheet (no OpenGL needed)");
   add_preprocess_options(*cmd, o->run);
-  cmd->callback([o] {
+  cmd->callback([o, cmd] {
     const Shard shard = parse_shard(o->shard);
     const std::vector<Head> all = list_heads(o->source);
-    const std::string options_hash = sha256_hex(options_json(o->run).dump()).substr(0, 16);
+    const std::string options_hash = sha256_hex(preprocess_options_text(*cmd)).substr(0, 16);
     fs::create_directories(o->out);
     std::vector<Row> rows;
     for (size_t k = 0; k < all.size(); ++k) {
@@ -190,8 +200,11 @@ void add_batch_command(CLI::App& app) {
     for (const Row& r : rows) {
       failed += r.status == "failed";
       char caption[160];
-      if (r.status == "failed")
-        std::snprintf(caption, sizeof caption, "%s", r.reason.substr(r.reason.find(": ") + 2).c_str());
+      if (r.status == "failed")  // the reason without the file's path, which the name already gives
+        std::snprintf(caption, sizeof caption, "%s",
+                      r.reason.rfind(r.head.path.string() + ": ", 0) == 0
+                          ? r.reason.substr(r.head.path.string().size() + 2).c_str()
+                          : r.reason.c_str());
       else
         std::snprintf(caption, sizeof caption, "%.0f cm2, %d roots, conf %.2f",
                       r.manifest["scalp"]["area_m2"].get<double>() * 1e4, r.manifest["roots"]["count"].get<int>(),

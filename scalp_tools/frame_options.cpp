@@ -78,10 +78,8 @@ ImportRequest import_request(const std::string& path, const FrameOptions& option
   ImportRequest r;
   r.path = path;
   r.exclude_groups = options.exclude_groups;
-  if (options.units != "auto") r.units = parse_unit(options.units);
   if (!options.frame_from.empty()) {
-    read_frame_from(options.frame_from, r);
-    if (options.units != "auto") r.units = parse_unit(options.units);
+    read_frame_from(options.frame_from, r);  // a manifest also names the unit
   } else if (options.up != "auto" || options.front != "auto") {
     if (options.up == "auto" || options.front == "auto")
       throw Error("give both --up and --front (the file's axes), or neither (automatic orientation)");
@@ -89,6 +87,7 @@ ImportRequest import_request(const std::string& path, const FrameOptions& option
     r.frame.up = *parse_axis(options.up);
     r.frame.front = *parse_axis(options.front);
   }
+  if (options.units != "auto") r.units = parse_unit(options.units);  // given wins over a manifest's
   return r;
 }
 

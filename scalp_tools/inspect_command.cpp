@@ -18,6 +18,12 @@ std::string mm_triple(const nlohmann::json& v) {
   return buf;
 }
 
+std::string fixed2(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.2f", x);
+  return b;
+}
+
 void print_text(const nlohmann::json& j) {
   std::cout << "file:                 " << j["source"]["path"].get<std::string>() << "\n"
             << "vertices:             " << j["vertices"] << "  (file had "
@@ -33,7 +39,7 @@ void print_text(const nlohmann::json& j) {
                                                 : "  (given)")
             << "\n"
             << "frame:                " << j["frame"]["method"].get<std::string>()
-            << (j["frame"].contains("confidence") ? " (confidence " + std::to_string(j["frame"]["confidence"].get<double>()).substr(0, 4) + ")" : "")
+            << (j["frame"].contains("confidence") ? " (confidence " + fixed2(j["frame"]["confidence"].get<double>()) + ")" : "")
             << "\n"
             << "head_from_file:       " << j["frame"]["head_from_file"][0].dump() << "\n"
             << "                      " << j["frame"]["head_from_file"][1].dump() << "\n"

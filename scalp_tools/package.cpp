@@ -5,9 +5,9 @@
 #include <cmath>
 
 #include "core/error.h"
-#include "geometry/mesh_topology.h"
 #include "core/sha256.h"
 #include "core/version.h"
+#include "geometry/mesh_topology.h"
 #include "gl/write_gl_raw.h"
 #include "gl/write_glb.h"
 #include "io/atomic_write.h"

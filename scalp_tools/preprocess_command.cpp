@@ -64,19 +64,19 @@ void add_preprocess_command(CLI::App& app) {
     if (builtin) head.emplace();
     const std::filesystem::path input = builtin ? head->path() : std::filesystem::path(o->input);
     const PreprocessRequest req = request_from(o->run, input);
-    PreprocessResult result;
-    nlohmann::json manifest;
+    PackageRun run;
     try {
-      manifest = preprocess_to_package(o->run, req, builtin ? std::filesystem::path(kBuiltinHeadName) : input, o->out,
-                                       print_stage, &result);
+      run = preprocess_to_package(o->run, req, builtin ? std::filesystem::path(kBuiltinHeadName) : input, o->out,
+                                  nlohmann::json::object(), print_stage);
     } catch (const Error& e) {
       if (!builtin) throw;
       rethrow_naming(e, input);
     }
+    const nlohmann::json& manifest = run.manifest;
     for (const auto& w : manifest["warnings"]) std::cerr << "warning: " << w.get<std::string>() << "\n";
     print_summary(manifest, o->out);
     if (o->report) {
-      write_quality_report(o->out, result, manifest["source"]["path"].get<std::string>());
+      write_quality_report(o->out, run.result, manifest["source"]["path"].get<std::string>());
       std::printf("wrote %s/quality.png\n", o->out.c_str());
     }
   });

@@ -66,19 +66,11 @@ PreprocessRequest request_from(const PreprocessOptions& o, const std::filesystem
   return r;
 }
 
-nlohmann::json options_json(const PreprocessOptions& o) {
-  return {{"up", o.frame.up}, {"front", o.frame.front}, {"frame_from", o.frame.frame_from}, {"units", o.frame.units},
-          {"exclude_groups", o.frame.exclude_groups}, {"edge_mm", o.edge_mm}, {"target_faces", o.target_faces},
-          {"no_remesh", o.no_remesh}, {"remesh_iterations", o.remesh_iterations}, {"relaxation_steps", o.relaxation_steps},
-          {"smoothing_iterations", o.smoothing_iterations}, {"density", o.density}, {"roots", o.roots}, {"level", o.level},
-          {"scheme", o.scheme}, {"omit_hidden", o.omit_hidden}, {"omit_depth", o.omit_depth}, {"mask", o.mask},
-          {"group", o.group}, {"face_list", o.face_list}, {"force", o.force}, {"format", o.format}};
-}
-
-nlohmann::json preprocess_to_package(const PreprocessOptions& o, const PreprocessRequest& req,
-                                     const std::filesystem::path& name, const std::filesystem::path& out,
-                                     const Progress& progress, PreprocessResult* result_out) {
-  PreprocessResult result = preprocess(req, progress);
+PackageRun preprocess_to_package(const PreprocessOptions& o, const PreprocessRequest& req,
+                                 const std::filesystem::path& name, const std::filesystem::path& out,
+                                 const nlohmann::json& manifest_extra, const Progress& progress) {
+  PackageRun run{preprocess(req, progress), {}};
+  const PreprocessResult& result = run.result;
   std::vector<std::string> failed;
   for (const Gate& g : result.gates)
     if (!g.pass) failed.push_back(g.message());
@@ -87,12 +79,12 @@ nlohmann::json preprocess_to_package(const PreprocessOptions& o, const Preproces
     for (const auto& f : failed) all += (all.empty() ? "" : "; ") + f;
     fail(name, "implausible scalp, nothing written: " + all + " (--force writes it anyway)");
   }
-  nlohmann::json manifest = manifest_json(req, result);
+  nlohmann::json& manifest = run.manifest = manifest_json(req, result);
   manifest["source"]["path"] = name.string();  // as the user named it: no machine's absolute path
   for (const auto& f : failed) manifest["warnings"].push_back("written with --force: " + f);
+  manifest.update(manifest_extra);
   write_package(out, result, manifest, {o.format != "gl", o.format != "glb"});
-  if (result_out) *result_out = std::move(result);
-  return manifest;
+  return run;
 }
 
 void print_stage(const std::string& stage, double seconds) {

@@ -35,15 +35,18 @@ void add_preprocess_options(CLI::App& cmd, PreprocessOptions& o);
 
 PreprocessRequest request_from(const PreprocessOptions& o, const std::filesystem::path& input);
 
-// The options as canonical JSON (for a batch's resume key and its manifests).
-nlohmann::json options_json(const PreprocessOptions& o);
+struct PackageRun {
+  PreprocessResult result;
+  nlohmann::json manifest;  // as written
+};
 
 // Preprocesses `req`, checks the plausibility gates (Error naming `name` and
-// every failure unless o.force), writes the package to `out` (the manifest's
-// source path is `name`) and returns its manifest.
-nlohmann::json preprocess_to_package(const PreprocessOptions& o, const PreprocessRequest& req,
-                                     const std::filesystem::path& name, const std::filesystem::path& out,
-                                     const Progress& progress = {}, PreprocessResult* result = nullptr);
+// every failure unless o.force), and writes the package to `out`: the
+// manifest's source path is `name`, and `manifest_extra`'s keys are added.
+PackageRun preprocess_to_package(const PreprocessOptions& o, const PreprocessRequest& req,
+                                 const std::filesystem::path& name, const std::filesystem::path& out,
+                                 const nlohmann::json& manifest_extra = nlohmann::json::object(),
+                                 const Progress& progress = {});
 
 // One line per stage on stderr, as `preprocess` prints them.
 void print_stage(const std::string& stage, double seconds);

@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
-#include <tuple>
 #include <unordered_map>
 
 #include "core/error.h"
@@ -242,7 +241,7 @@ Vec detail_offset(const Detail& d, const Vec& u, double top, double depth) {
   return detail_c / weight - area_c / area;
 }
 
-// One start of step 2 and 3: the refined up, its skull-cap breadth and the detail it sees.
+// A candidate up (step 2): its skull-cap breadth, top flatness, the detail it sees (step 3).
 struct Start {
   Vec up, front;
   double cap_breadth = 0, top_ratio = 1, change_deg = 0;
@@ -291,7 +290,6 @@ Start refine_start(const TriMesh& skin, const std::vector<Vec>& points, const De
   }
   Start s = judge_start(skin, detail, n, u, params);
   s.change_deg = change;
-  s.rounded = s.rounded && change < params.max_vault_change_deg;
   return s;
 }
 
@@ -348,10 +346,11 @@ FrameEstimate estimate_head_frame(const TriMesh& mesh, const std::vector<int>& f
     ambiguous(why.str());
   }
   const Start best = refine_start(skin, dense.point, detail, n, starts[0].up, params);
-  if (!best.rounded) {
+  if (best.change_deg >= params.max_vault_change_deg) {
     why << "the skull vault's axis did not settle (last step " << best.change_deg << " deg)";
     ambiguous(why.str());
   }
+  if (!best.rounded) ambiguous("the top found along the skull vault's axis is flat");
   double bottom = 1e300;
   for (const auto& v : skin.vertices) bottom = std::min(bottom, v.dot(best.up));
   const double height = (top_along(skin, best.up) - bottom) / best.cap_breadth;

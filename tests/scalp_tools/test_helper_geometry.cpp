@@ -9,6 +9,7 @@
 #include "io/write_obj.h"
 #include "scalp_tools/character_helpers.h"
 #include "scalp_tools/preprocess.h"
+#include "support/meshes.h"
 #include "support/test_paths.h"
 
 using namespace hairlod;
@@ -83,11 +84,8 @@ TEST(HelperGeometry, APedestalLargerThanTheHeadIsNamedAndCanBeExcluded) {
   bust.parts = {{"skin", ""}};
   bust.face_part.assign(bust.faces.size(), 0);
   bust.corner_uv.clear();
-  TriMesh plinth;
-  for (int i = 0; i < 8; ++i)
-    plinth.vertices.emplace_back((i & 1 ? 0.25 : -0.25), -0.2 - (i >> 1 & 1 ? 0.5 : 0.0), (i >> 2 & 1 ? 0.25 : -0.25));
-  plinth.faces = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
-                  {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+  TriMesh plinth = test::cube();  // 50 x 50 cm, 50 cm tall, under the neck
+  for (auto& v : plinth.vertices) v = Eigen::Vector3d(0.5 * v.x() - 0.25, -0.7 + 0.5 * v.y(), 0.5 * v.z() - 0.25);
   const int base = static_cast<int>(bust.vertices.size());
   bust.parts.push_back({"Plinth", ""});
   bust.vertices.insert(bust.vertices.end(), plinth.vertices.begin(), plinth.vertices.end());
