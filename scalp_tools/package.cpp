@@ -18,6 +18,18 @@ namespace {
 
 nlohmann::json summary_json(const Summary& s) { return {{"min", s.min}, {"p5", s.p5}, {"median", s.median}}; }
 
+nlohmann::json ear_span_json(const EarSpan& e) {
+  return {{"azimuth_min_rad", e.azimuth_min_rad}, {"azimuth_max_rad", e.azimuth_max_rad}, {"top_depth", e.top_depth}};
+}
+
+// Side +X first. Depths in skull-cap breadths below the crown.
+nlohmann::json ear_json(const Ear& e) {
+  static const char* names[] = {"unclear", "found", "absent"};
+  nlohmann::json j = {{"finding", names[e.finding]}};
+  if (e.finding == Ear::found) j["span"] = ear_span_json(e.span), j["tip_m"] = {e.tip.x(), e.tip.y(), e.tip.z()};
+  return j;
+}
+
 GlPrimitive roots_primitive(const RootSet& roots) {
   PrimitiveBuilder b("roots", GlMode::points);
   b.attribute("POSITION", 3).attribute("NORMAL", 3).attribute("TANGENT", 4).attribute("_FACE", 1).attribute("_BARYCENTRIC", 3);
@@ -76,7 +88,8 @@ nlohmann::json manifest_json(const PreprocessRequest& req, const PreprocessResul
                 {"components", head_topology.components}, {"border_edges", head_topology.border_edges},
                 {"isolated_faces", r.isolated.mesh.faces.size()}, {"cut_y_m", r.isolated.cut_y_m},
                 {"crown_m", {r.landmarks.crown.x(), r.landmarks.crown.y(), r.landmarks.crown.z()}},
-                {"cap_breadth_m", r.landmarks.cap_breadth_m}}},
+                {"cap_breadth_m", r.landmarks.cap_breadth_m},
+                {"ears", {ear_json(r.landmarks.ear[0]), ear_json(r.landmarks.ear[1])}}}},
       {"scalp", {{"method", r.separated.method},
                  {"faces", r.remeshed.mesh.faces.size()},
                  {"vertices", r.remeshed.mesh.vertices.size()},
@@ -102,8 +115,9 @@ nlohmann::json manifest_json(const PreprocessRequest& req, const PreprocessResul
       {"params", {{"units", req.import.units ? unit_name(*req.import.units) : "auto"},
                   {"isolate_keep_depth", req.isolate.keep_depth},
                   {"hairline", {{"front_depth", hp.front_depth}, {"back_depth", hp.back_depth},
-                                {"shape_exponent", hp.shape_exponent}, {"ear_depth", hp.ear_depth},
-                                {"ear_azimuth_rad", hp.ear_azimuth_rad}, {"ear_width_rad", hp.ear_width_rad}}},
+                                {"shape_exponent", hp.shape_exponent}, {"ear_clearance", hp.ear_clearance},
+                                {"ear_margin_rad", hp.ear_margin_rad}, {"ear_falloff_rad", hp.ear_falloff_rad},
+                                {"typical_ear", ear_span_json(hp.typical_ear)}}},
                   {"scalp_override", {{"mask", req.scalp_override.mask ? req.scalp_override.mask->string() : ""},
                                       {"group", req.scalp_override.group.value_or("")},
                                       {"faces", req.scalp_override.faces ? req.scalp_override.faces->string() : ""}}},

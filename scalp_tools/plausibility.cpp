@@ -11,9 +11,9 @@
 namespace hairlod {
 namespace {
 
-struct Landmarks {
-  Eigen::Vector3d nose, eye[2], ear[2];
-  bool have_nose = false, have_eye[2] = {false, false}, have_ear[2] = {false, false};
+struct FaceLandmarks {
+  Eigen::Vector3d nose, eye[2];
+  bool have_nose = false, have_eye[2] = {false, false};
 };
 
 // Points of the midline section (the plane x = crown.x cutting the faces),
@@ -36,10 +36,13 @@ std::vector<Eigen::Vector3d> midline_section(const TriMesh& head, double x0, dou
 }
 
 // The nose tip: along the front silhouette of the midline section, binned
-// by height, the bin 0.4-1.3 S below the crown that stands out most in front
+// by height, the bin 0.6-1.3 S below the crown that stands out most in front
 // of the silhouette both 0.2 S above and 0.2 S below it (the chin stands out
 // only from the neck below it). Prominence, not the frontmost
-// point, so a head pitched back (forehead foremost) still finds it.
+// point, so a head pitched back (forehead foremost) still finds it. Not
+// above 0.6 S: on a flat-nosed CT head (the bangs head in its file's axes)
+// a forehead point on the scalp (above 0.46 S) stood out more than the nose
+// (0.84 S), and the gate refused a right scalp.
 std::optional<Eigen::Vector3d> nose_tip(const TriMesh& head, const HeadLandmarks& l) {
   const double top = l.crown.y(), s = l.cap_breadth_m, bin = 0.02 * s;
   const int bins = 100;  // 0 to 2 S
@@ -51,7 +54,7 @@ std::optional<Eigen::Vector3d> nose_tip(const TriMesh& head, const HeadLandmarks
   const int reach = 10;  // 0.2 S
   std::optional<Eigen::Vector3d> best;
   double best_prominence = -1e300;
-  for (int i = 20; i <= 65 && i + reach < bins; ++i) {
+  for (int i = 30; i <= 65 && i + reach < bins; ++i) {
     if (!front[i] || !front[i - reach] || !front[i + reach]) continue;
     const double prominence = front[i]->z() - std::max(front[i - reach]->z(), front[i + reach]->z());
     if (prominence > best_prominence) best_prominence = prominence, best = front[i];
@@ -59,20 +62,9 @@ std::optional<Eigen::Vector3d> nose_tip(const TriMesh& head, const HeadLandmarks
   return best;
 }
 
-Landmarks find_landmarks(const TriMesh& head, const HeadLandmarks& l) {
-  const double top = l.crown.y(), s = l.cap_breadth_m;
-  Landmarks out;
-  // Ears: the outermost points either side 0.55-1.0 S down, when they stand
-  // out beyond the skull cap's half-breadth (a head without ears has none).
-  for (const auto& v : head.vertices) {
-    const double t = (top - v.y()) / s;
-    for (int side = 0; side < 2; ++side) {
-      const double out_x = (side ? -1.0 : 1.0) * (v.x() - l.crown.x());
-      if (t > 0.55 && t < 1.0 && out_x > 0.54 * s &&
-          (!out.have_ear[side] || out_x > (side ? -1.0 : 1.0) * (out.ear[side].x() - l.crown.x())))
-        out.ear[side] = v, out.have_ear[side] = true;
-    }
-  }
+FaceLandmarks find_face(const TriMesh& head, const HeadLandmarks& l) {
+  const double s = l.cap_breadth_m;
+  FaceLandmarks out;
   const auto nose = nose_tip(head, l);
   if (!nose) return out;
   out.nose = *nose, out.have_nose = true;
@@ -116,7 +108,7 @@ std::vector<Gate> check_plausibility(const PreprocessResult& r, const Plausibili
   gates.push_back(gate("scalp share of the head", r.scalp_area_m2 / surface_area(r.isolated.mesh), lim.min_share,
                        lim.max_share, "",
                        "the head is cut short (no face or neck), or the hairline found the wrong side; check --up/--front"));
-  const Landmarks l = find_landmarks(r.isolated.mesh, r.landmarks);
+  const FaceLandmarks l = find_face(r.isolated.mesh, r.landmarks);
   const std::string face_cause = "the scalp covers the face: the front is wrong (pass --up and --front) or the hairline is too low";
   gates.push_back(gate("nose tip to scalp", l.have_nose ? distance_to_mesh(scalp, l.nose) * 1e3 : 0.0,
                        lim.min_nose_clearance_m * 1e3, inf, "mm", face_cause));
@@ -124,16 +116,19 @@ std::vector<Gate> check_plausibility(const PreprocessResult& r, const Plausibili
     const std::string name = side ? "right" : "left";
     gates.push_back(gate(name + " eye to scalp", l.have_eye[side] ? distance_to_mesh(scalp, l.eye[side]) * 1e3 : 0.0,
                          lim.min_eye_clearance_m * 1e3, inf, "mm", face_cause));
-    if (l.have_ear[side])  // a head without ears (some scans and CT heads) has no ear gate
-      gates.push_back(gate(name + " ear to scalp", distance_to_mesh(scalp, l.ear[side]) * 1e3,
+    const Ear& ear = r.landmarks.ear[side];
+    if (ear.finding == Ear::found)  // a head without ears (some scans and CT heads) has no ear gate
+      gates.push_back(gate(name + " ear to scalp", distance_to_mesh(scalp, ear.tip) * 1e3,
                            lim.min_ear_clearance_m * 1e3, inf, "mm",
                            "the scalp covers an ear: up is tilted (pass --up and --front) or the hairline is too low"));
   }
   double lowest = inf;
   for (const auto& v : scalp.vertices) lowest = std::min(lowest, v.y());
   // Without ears, their usual height: 0.8 S below the crown.
-  const double ears_y = l.have_ear[0] && l.have_ear[1] ? 0.5 * (l.ear[0].y() + l.ear[1].y())
-                                                       : r.landmarks.crown.y() - 0.8 * s;
+  const Ear* ear = r.landmarks.ear;
+  const double ears_y = ear[0].finding == Ear::found && ear[1].finding == Ear::found
+                            ? 0.5 * (ear[0].tip.y() + ear[1].tip.y())
+                            : r.landmarks.crown.y() - 0.8 * s;
   gates.push_back(gate("scalp's lowest point below the ears", (ears_y - lowest) / s, -inf, lim.max_drop_below_ears,
                        "S", "the scalp runs down the neck onto a bust, garment or pedestal; pass --exclude-group or a scalp override"));
   // A scalp asked for coarse (the paper's 104 triangles) strays by about its edge.

@@ -5,9 +5,9 @@
 // failures as warnings in the manifest). Landmarks are found on the isolated
 // head in the head frame, in units of the skull cap's breadth S below the
 // crown: the nose tip (the most prominent point of the midline profile's
-// front 0.4-1.3 S down), the eyes (most frontal points 0.2 S either side of
-// the midline, 0.12-0.32 S above the nose tip) and the ears (outermost points
-// either side 0.55-1.0 S down, when they stand out beyond 0.54 S).
+// front 0.6-1.3 S down), the eyes (most frontal points 0.2 S either side of
+// the midline, 0.12-0.32 S above the nose tip); the ears' tips are the
+// landmarks' own (head_landmarks.h: find_ears).
 #include <string>
 #include <vector>
 

@@ -16,6 +16,8 @@ add_executable(hairlod_tests
   src/geometry/test_detect_units.cpp
   src/geometry/test_estimate_head_frame.cpp
   src/geometry/test_head_frame.cpp
+  src/geometry/test_hairline_model.cpp
+  src/geometry/test_head_landmarks.cpp
   src/geometry/test_mesh_cleanup.cpp
   src/geometry/test_mesh_topology.cpp
   src/geometry/test_weld_vertices.cpp

@@ -124,13 +124,17 @@ RemeshResult remesh_scalp(const TriMesh& scalp, const RemeshParams& params) {
 
   const SurfaceMesh input = cgal::to_surface_mesh(scalp);
   SurfaceMesh sm = input;
-  // Border vertices stay where they are (relax_constraints false): border
-  // edges are still split and collapsed, so the boundary keeps to the input's
-  // polyline. Letting them slide moved them up to 2.3 mm off it (measured).
+  // Border vertices stay where they are (relax_constraints false) and none is
+  // collapsed away (collapse_constraints false); border edges are still split,
+  // so the boundary keeps to the input's polyline. Letting them slide moved
+  // them up to 2.3 mm off it, and collapsing cut the corner where the
+  // hairline turns from the sideburn up over an ear by 1.3 mm (measured on
+  // the scan); collapse_short_border_edges below removes the short ones.
   PMP::isotropic_remeshing(faces(sm), out.target_edge_m, sm,
                            CGAL::parameters::number_of_iterations(params.iterations)
                                .number_of_relaxation_steps(params.relaxation_steps)
-                               .relax_constraints(false));
+                               .relax_constraints(false)
+                               .collapse_constraints(false));
   sm.collect_garbage();
   if (params.angle_smoothing_iterations > 0)
     PMP::angle_and_area_smoothing(faces(sm), sm,

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <map>
 
+#include "geometry/head_landmarks.h"
+
 namespace hairlod {
 namespace {
 
@@ -91,11 +93,16 @@ HeadLandmarks synthetic_head_landmarks(const SyntheticHeadParams& p) {
   HeadLandmarks h;
   h.crown = Eigen::Vector3d(0, synthetic_head_radius(p, Eigen::Vector3d::UnitY()), 0);
   h.cap_breadth_m = 2 * (2 * a * a * b / (a * a + b * b));
+  std::vector<Eigen::Vector3d> surface;
+  std::vector<Eigen::Vector3i> faces;
+  geodesic_sphere(7, surface, faces);
+  for (auto& v : surface) v *= synthetic_head_radius(p, v);
+  find_ears(surface, h);
   return h;
 }
 
-bool synthetic_head_in_scalp(const SyntheticHeadParams& p, const Eigen::Vector3d& point) {
-  return hairline_margin(p.hairline, synthetic_head_landmarks(p), point) > 0;
+bool synthetic_head_in_scalp(const SyntheticHeadParams& p, const HeadLandmarks& landmarks, const Eigen::Vector3d& point) {
+  return hairline_margin(p.hairline, landmarks, point) > 0;
 }
 
 TriMesh make_synthetic_head(const SyntheticHeadParams& params) {
@@ -103,10 +110,11 @@ TriMesh make_synthetic_head(const SyntheticHeadParams& params) {
   geodesic_sphere(params.subdivisions, m.vertices, m.faces);
   for (auto& v : m.vertices) v *= synthetic_head_radius(params, v);
   m.parts = {{"skin", "skin"}, {"scalp", "scalp"}};
+  const HeadLandmarks landmarks = synthetic_head_landmarks(params);
   m.face_part.reserve(m.faces.size());
   for (const auto& f : m.faces) {
     const Eigen::Vector3d c = (m.vertices[f[0]] + m.vertices[f[1]] + m.vertices[f[2]]) / 3.0;
-    m.face_part.push_back(synthetic_head_in_scalp(params, c) ? 1 : 0);
+    m.face_part.push_back(synthetic_head_in_scalp(params, landmarks, c) ? 1 : 0);
   }
   return m;
 }

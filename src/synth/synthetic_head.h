@@ -38,10 +38,11 @@ double synthetic_head_radial_gap(const SyntheticHeadParams& params, const Eigen:
 bool synthetic_head_contains(const SyntheticHeadParams& params, const Eigen::Vector3d& p);
 // Crown at the cranium's top; cap breadth S = 2 d*, where the ellipsoid's
 // section at depth d* is 2 d* wide: d* = 2 a^2 b / (a^2 + b^2) (a breadth,
-// b height semi-axis). The neck and bumps do not reach that high.
+// b height semi-axis). The neck and bumps do not reach that high. Ears by
+// find_ears on the analytic surface at 163 842 directions (~1 mm apart).
 HeadLandmarks synthetic_head_landmarks(const SyntheticHeadParams& params);
-// Whether surface point p is scalp: hairline_margin(p) > 0.
-bool synthetic_head_in_scalp(const SyntheticHeadParams& params, const Eigen::Vector3d& p);
+// Whether surface point p is scalp: hairline_margin(p) > 0, with the landmarks above.
+bool synthetic_head_in_scalp(const SyntheticHeadParams& params, const HeadLandmarks& landmarks, const Eigen::Vector3d& p);
 
 // The mesh, with parts "skin" (0) and "scalp" (1) by each face's centroid.
 TriMesh make_synthetic_head(const SyntheticHeadParams& params = {});

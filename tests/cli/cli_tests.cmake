@@ -82,14 +82,14 @@ set(bad_preprocess
   "cube_automatic=cannot find the head's orientation: several mirror planes.*--up AXIS --front AXIS=${BAD}/cube.obj"
   "sphere_automatic=cannot find the head's orientation: several mirror planes.*--up AXIS --front AXIS=${BAD}/sphere_10m.obj"
   "one_axis_only=give both --up and --front=${LPS} --up +Y"
-  "wrong_front=implausible scalp, nothing written: nose tip to scalp [0-9.e-]+ mm below 30 mm: the scalp covers the face.*--force=${BANGS} --up +X --front +Z"
+  "wrong_front=implausible scalp, nothing written: left eye to scalp [0-9.e-]+ mm below 10 mm: the scalp covers the face.*--force=${BANGS} --up +X --front +Z"
   "open_head=2 boundary loops=${BAD}/open_head.obj"
   "nonmanifold_head=non-manifold=${BAD}/nonmanifold_head.obj"
   "mask_not_image=mask_not_image.png: not a readable image=${LPS} --mask ${BAD}/mask_not_image.png"
   "mask_too_small=mask_4x4.pgm: mask is 4x4=${LPS} --mask ${BAD}/mask_4x4.pgm"
   "mask_without_uvs=needs texture coordinates=${HAIRLOD_SYNTHETIC_HEAD} --mask ${BAD}/mask_4x4.pgm"
   "unknown_group=no such group or material .*scalp, skin=${HAIRLOD_SYNTHETIC_HEAD} --scalp-group nosuch"
-  "too_many_roots=59[0-9]+ requested, more than the limit of 10000000=${HAIRLOD_SYNTHETIC_HEAD} --density 100000")
+  "too_many_roots=[0-9]{8} requested, more than the limit of 10000000=${HAIRLOD_SYNTHETIC_HEAD} --density 100000")
 foreach(case ${bad_preprocess})
   string(REPLACE "=" ";" parts "${case}")
   list(GET parts 0 name)
@@ -216,7 +216,7 @@ cli_test(hairsim.bench_stability_quick 0 "wrote" 120
          ${HAIRSIM} bench stability --quick --out ${PKG}/stability)
 
 # --force writes a package a gate refused, the failure as a warning in its manifest.
-cli_test(preprocess.force_writes_with_the_warning 0 "wrote the package.*warning: written with --force: nose tip" 60
+cli_test(preprocess.force_writes_with_the_warning 0 "wrote the package.*warning: written with --force: left eye" 60
          ${SCALP} preprocess --input ${BANGS} --up +X --front +Z --roots 500 --force --out ${PKG}/forced)
 # The issue's case: the bangs CT head with no flags at all.
 cli_test(preprocess.bangs_head_without_flags 0 "frame|wrote the package" 60

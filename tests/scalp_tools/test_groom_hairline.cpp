@@ -69,22 +69,20 @@ TEST(GroomHairline, BangsRootsLieOnTheScalpFoundWithNoFlags) {
   EXPECT_NEAR(a.near_head, f.near_head, 2);
 }
 
-// The issue's target (issue 13): 98 % of those roots on the scalp. Not met:
-// 85.7 % automatic, 88.3 % with the stated axes. The roots left off sit at
-// the temples (azimuth 40-75 deg, 0.63-0.9 S down) and behind where ears
-// would be (100-125 deg): the hairline model's ear notch is too wide and its
-// temples too high for this groom. Measured: shape exponent 2 alone gives
-// 72 of 77 but the scan's remeshed scalp then strays 3.3 mm from its input
-// (866 cm2); with an 8 deg ear notch as well, 76 of 77, but the scan's scalp
-// is 933 cm2 (Hausdorff 3.7 mm) and the synthetic head's ears come within
-// 4.8 mm of the scalp. Without the notch on this earless head (q 2), 76 of 77.
-// The model needs a real fit (temples, sideburns, a notch where ears are),
-// not new constants. Enable then.
-TEST(GroomHairline, DISABLED_BangsRootsNearTheHeadAreNinetyEightPercentOnTheScalp) {
+// The issue's target (issue 13): 98 % of those roots on the scalp. The
+// hairline model used to miss it (85.7 %): its temples sat too high and its
+// fixed ear notch cut hair where this earless CT head has some. Now the
+// temples run down to the sideburns (shape exponent 2) and a notch sits only
+// over an ear found on the head (none here).
+TEST(GroomHairline, BangsRootsNearTheHeadAreNinetyEightPercentOnTheScalp) {
   ASSERT_TRUE(test::have(test::bangs_head()));
+  ASSERT_TRUE(test::have(test::bangs_groom()));
   const HairStrands groom = read_hair(test::bangs_groom());
   PreprocessRequest automatic;
   automatic.import.path = test::bangs_head();
-  const RootCount a = count_roots(preprocess(automatic), groom);
-  EXPECT_GE(a.on_scalp, 0.98 * a.near_head);
+  const PreprocessResult r = preprocess(automatic);
+  EXPECT_EQ(r.landmarks.ear[0].finding, Ear::absent);
+  EXPECT_EQ(r.landmarks.ear[1].finding, Ear::absent);
+  const RootCount a = count_roots(r, groom);
+  EXPECT_GE(a.on_scalp, 0.98 * a.near_head) << a.on_scalp << " of " << a.near_head;
 }

@@ -40,6 +40,18 @@ TEST(Plausibility, TheSyntheticHeadPassesEveryGate) {
   for (const Gate& g : synthetic({}).gates) EXPECT_TRUE(g.pass) << g.message();
 }
 
+// The bangs head in its file's axes (pitched 13 deg from its automatic
+// frame) and its flat CT nose: the brow once passed for the nose tip.
+TEST(Plausibility, TheBangsHeadInItsStatedAxesPassesEveryGate) {
+  ASSERT_TRUE(test::have(test::bangs_head()));
+  PreprocessRequest req;
+  req.import.path = test::bangs_head();
+  req.import.frame_source = FrameSource::axes;
+  req.import.frame = {{0, +1}, {1, -1}};  // +X up, -Y front
+  req.roots.count = 500;
+  for (const Gate& g : preprocess(req).gates) EXPECT_TRUE(g.pass) << g.message();
+}
+
 TEST(Plausibility, AHairlineDownOverTheFacePutsTheNoseAndEyesOnTheScalp) {
   HairlineParams h;
   h.front_depth = 1.1;  // the synthetic nose tip is 0.84 S below the crown
@@ -51,7 +63,7 @@ TEST(Plausibility, AHairlineDownOverTheFacePutsTheNoseAndEyesOnTheScalp) {
 
 TEST(Plausibility, AHairlineDownOverTheEarsPutsThemOnTheScalp) {
   HairlineParams h;
-  h.ear_depth = 1.0;  // ears at 0.81 S
+  h.ear_clearance = -0.4;  // the hairline 0.4 S below the ears' tops (0.67 S): over them
   const PreprocessResult r = synthetic(h);
   EXPECT_TRUE(trips(r, "left ear"));
   EXPECT_TRUE(trips(r, "right ear"));
@@ -59,13 +71,14 @@ TEST(Plausibility, AHairlineDownOverTheEarsPutsThemOnTheScalp) {
 
 TEST(Plausibility, ATinyCapIsNoScalp) {
   HairlineParams h;
-  h.front_depth = h.back_depth = h.ear_depth = 0.15;
+  h.front_depth = h.back_depth = 0.15;
   EXPECT_TRUE(trips(synthetic(h), "scalp area"));
 }
 
 TEST(Plausibility, AScalpOverTheWholeHeadIsTooLargeAShare) {
   HairlineParams h;
-  h.front_depth = h.back_depth = h.ear_depth = 1.75;
+  h.front_depth = h.back_depth = 1.75;
+  h.ear_clearance = -2;  // no notch over the ears
   EXPECT_TRUE(trips(synthetic(h), "scalp share"));
 }
 

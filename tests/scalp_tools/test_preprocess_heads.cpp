@@ -133,7 +133,7 @@ TEST(PreprocessHeads, SyntheticHeadMatchesItsKnownScalp) {
     const auto& t = fine.faces[f];
     Eigen::Vector3d q = fine.vertices[t[0]] + a * (fine.vertices[t[1]] - fine.vertices[t[0]]) + b * (fine.vertices[t[2]] - fine.vertices[t[0]]);
     q *= synthetic_head_radius(p, q) / q.norm();  // onto the analytic surface
-    const bool truth = synthetic_head_in_scalp(p, q);
+    const bool truth = synthetic_head_in_scalp(p, exact, q);
     const bool found = distance_to_mesh(r.remeshed.mesh, q) < 0.0025;
     known += truth;
     differ += truth != found;

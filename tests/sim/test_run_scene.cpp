@@ -48,6 +48,7 @@ TEST(RunScene, ViolentShakeLeavesNoMassInsideTheHeadUnderTheScalp) {
   ASSERT_TRUE(test::have(test::synthetic_head_obj()));
   const RunResult r = run_scene(violent_shake(), nullptr);
   const SyntheticHeadParams head;
+  const HeadLandmarks landmarks = synthetic_head_landmarks(head);
   // The package is in the synthetic head's own frame (the referee's).
   for (const auto& v : r.package.head.vertices) ASSERT_LT(std::abs(synthetic_head_radial_gap(head, v)), 1e-6);
   long long checked = 0, inside = 0;
@@ -57,7 +58,7 @@ TEST(RunScene, ViolentShakeLeavesNoMassInsideTheHeadUnderTheScalp) {
       if (i % size_t(r.masses_per_strand) == 0) continue;  // roots sit on the scalp
       const Eigen::Vector3d p = f.pose.inverse() * f.positions[i].cast<double>();
       const Eigen::Vector3d on_surface = synthetic_head_radius(head, p.normalized()) * p.normalized();
-      if (!synthetic_head_in_scalp(head, on_surface)) continue;
+      if (!synthetic_head_in_scalp(head, landmarks, on_surface)) continue;
       ++checked;
       // Inside by more than the mesh's chord sag (3.5 mm edges on a 10 cm head: < 0.02 mm) and float rounding.
       const double gap = synthetic_head_radial_gap(head, p);

@@ -94,9 +94,10 @@ TEST(SyntheticHead, ScalpIsAnAdultSizedCapThatExcludesFaceEarsAndNeck) {
   // well clear of the ears, so it sits a little under that (543 cm2).
   EXPECT_GT(scalp_cm2, 500);
   EXPECT_LT(scalp_cm2, 900);
+  const HeadLandmarks landmarks = synthetic_head_landmarks(p);
   auto on_surface = [&](double x, double y, double z) {
     const Eigen::Vector3d d = Eigen::Vector3d(x, y, z).normalized();
-    return synthetic_head_in_scalp(p, synthetic_head_radius(p, d) * d);
+    return synthetic_head_in_scalp(p, landmarks, synthetic_head_radius(p, d) * d);
   };
   EXPECT_TRUE(on_surface(0, 1, 0));          // crown
   EXPECT_TRUE(on_surface(0, 0.2, -1));       // back of the head
