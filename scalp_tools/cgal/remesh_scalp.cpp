@@ -92,6 +92,30 @@ double one_sided_hausdorff_parallel(const std::vector<TriMesh>& parts, const Tri
   return h;
 }
 
+// Border vertices where the boundary turns by more than `min_turn_rad`,
+// measured between the points half an edge `h` back and forth along it: in
+// each run of such vertices, the one turning most. Collapsing those away
+// cuts the corner (the sideburn turning up over an ear).
+std::vector<char> border_corners(const TriMesh& m, double h, double min_turn_rad) {
+  std::vector<char> corner(m.vertices.size(), 0);
+  for (const auto& loop : boundary_loops(m)) {
+    const int n = static_cast<int>(loop.size());
+    if (n < 3) continue;
+    auto at = [&](int i) -> const Eigen::Vector3d& { return m.vertices[loop[((i % n) + n) % n]]; };
+    std::vector<double> turn(n, 0);
+    for (int i = 0; i < n; ++i) {
+      int b = i - 1, f = i + 1;
+      while (b > i - n && (at(b) - at(i)).norm() < 0.5 * h) --b;
+      while (f < i + n && (at(f) - at(i)).norm() < 0.5 * h) ++f;
+      const Eigen::Vector3d u = (at(i) - at(b)).normalized(), w = (at(f) - at(i)).normalized();
+      turn[i] = std::acos(std::clamp(u.dot(w), -1.0, 1.0));
+    }
+    for (int i = 0; i < n; ++i)
+      if (turn[i] > min_turn_rad && turn[i] >= turn[(i + n - 1) % n] && turn[i] > turn[(i + 1) % n]) corner[loop[i]] = 1;
+  }
+  return corner;
+}
+
 }  // namespace
 
 // A one-sided distance is a maximum over its source surface, so each
@@ -124,17 +148,21 @@ RemeshResult remesh_scalp(const TriMesh& scalp, const RemeshParams& params) {
 
   const SurfaceMesh input = cgal::to_surface_mesh(scalp);
   SurfaceMesh sm = input;
-  // Border vertices stay where they are (relax_constraints false) and none is
-  // collapsed away (collapse_constraints false); border edges are still split,
-  // so the boundary keeps to the input's polyline. Letting them slide moved
-  // them up to 2.3 mm off it, and collapsing cut the corner where the
-  // hairline turns from the sideburn up over an ear by 1.3 mm (measured on
-  // the scan); collapse_short_border_edges below removes the short ones.
+  const std::vector<char> corners =
+      border_corners(scalp, out.target_edge_m, params.corner_turn_deg * 3.14159265358979323846 / 180);
+  auto fixed = sm.add_property_map<SurfaceMesh::Vertex_index, bool>("v:corner", false).first;
+  for (auto v : sm.vertices()) fixed[v] = corners[v.idx()];
+  // Border vertices stay where they are (relax_constraints false): border
+  // edges are still split and collapsed, so the boundary keeps to the input's
+  // polyline. Letting them slide moved them up to 2.3 mm off it (measured).
+  // Its corners are never collapsed away (border_corners): not collapsing
+  // any border edge instead left slivers there (scan's smallest angle 24.6
+  // against 26.6 deg, roots' min distance ratio 0.26 against 0.44).
   PMP::isotropic_remeshing(faces(sm), out.target_edge_m, sm,
                            CGAL::parameters::number_of_iterations(params.iterations)
                                .number_of_relaxation_steps(params.relaxation_steps)
                                .relax_constraints(false)
-                               .collapse_constraints(false));
+                               .vertex_is_constrained_map(fixed));
   sm.collect_garbage();
   if (params.angle_smoothing_iterations > 0)
     PMP::angle_and_area_smoothing(faces(sm), sm,

@@ -17,6 +17,10 @@ struct RemeshParams {
   int iterations = 5;
   int relaxation_steps = 3;
   int angle_smoothing_iterations = 3;  // 0 disables
+  // Border vertices where the boundary turns more than this (over an edge's
+  // length) are kept: collapsing one cut the corner where the sideburn turns
+  // up over an ear by 1.3 mm on the scan.
+  double corner_turn_deg = 35;
 };
 
 inline constexpr double kHausdorffErrorBound_m = 1e-5;
