@@ -105,11 +105,11 @@ TriMesh read_with_assimp(const std::filesystem::path& path, ImportReport& report
     fail(path, "unknown mesh format '" + ext + "' (no assimp importer reads it)");
   std::vector<std::string> log;
   const aiScene* scene = nullptr;
+  // assimp mis-resolves some relative paths with '..' ("File read error"): give it a clean one.
+  std::error_code ec;
+  const std::filesystem::path clean = std::filesystem::weakly_canonical(path, ec);
   {
     LogCapture capture(log);
-    // assimp mis-resolves some relative paths with '..' ("File read error"): give it a clean one.
-    std::error_code ec;
-    const std::filesystem::path clean = std::filesystem::weakly_canonical(path, ec);
     scene = importer.ReadFile((ec ? path : clean).string(), aiProcess_Triangulate);
   }
   if (!scene || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) || !scene->mRootNode) {
@@ -117,7 +117,15 @@ TriMesh read_with_assimp(const std::filesystem::path& path, ImportReport& report
     if (why.empty()) why = "the file could not be parsed";
     fail(path, "cannot read mesh: " + why);
   }
-  for (auto& m : log) report.warnings.push_back(path.string() + ": " + m);
+  // assimp names files by the clean path it was given: name them as the user did.
+  const std::string clean_dir = ec ? "" : clean.parent_path().string() + "/";
+  const std::string given_dir = path.has_parent_path() ? path.parent_path().string() + "/" : "";
+  for (std::string m : log) {
+    for (size_t at = clean_dir.empty() ? std::string::npos : m.find(clean_dir); at != std::string::npos;
+         at = m.find(clean_dir, at + given_dir.size()))
+      m.replace(at, clean_dir.size(), given_dir);
+    report.warnings.push_back(path.string() + ": " + m);
+  }
   TriMesh mesh;
   try {
     flatten(*scene, *scene->mRootNode, Eigen::Matrix4d::Identity(), mesh, report);

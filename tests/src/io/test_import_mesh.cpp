@@ -123,3 +123,20 @@ TEST(ImportMesh, HostileHeaderIsRefusedBeforeAssimpAllocates) {
 TEST(ImportMesh, NonPerpendicularFrameIsAUserError) {
   EXPECT_THROW(load(test::synthetic_head_obj(), std::nullopt, HeadFrame{{1, 1}, {1, -1}}), Error);
 }
+
+// assimp is handed a canonical path; its warnings must still name files the
+// way the user did (committed manifests carried this machine's folders).
+TEST(ImportMesh, WarningsNameFilesByThePathGivenNotTheCanonicalOne) {
+  ASSERT_TRUE(test::have(test::lee_perry_smith()));
+  const std::filesystem::path given = std::filesystem::relative(test::lee_perry_smith());
+  const std::string canonical = std::filesystem::weakly_canonical(given).parent_path().string() + "/";
+  ASSERT_TRUE(given.is_relative());
+  bool named = false;
+  for (const std::string& w : load(given).report.warnings) {
+    if (w.find(".mtl") == std::string::npos) continue;
+    named = true;  // the scan's OBJ names a material file it does not ship
+    EXPECT_EQ(w.find(canonical), std::string::npos) << w;
+    EXPECT_NE(w.find(given.parent_path().string()), std::string::npos) << w;
+  }
+  EXPECT_TRUE(named) << "no warning about the scan's missing material file";
+}
