@@ -4,15 +4,16 @@
 #   hairsim plan    the least model for scene.json's camera path (10 000
 #                   simulated strands the reference), into this folder
 #   hairsim guides  100 000 strands interpolated from 5 000 simulated guides
+# From the checkout's top folder: the recorded commands name paths relative to it.
 #   results/lod/run.sh
 set -euo pipefail
-here=$(cd "$(dirname "$0")" && pwd)
-bin=${HAIRLOD_BIN:-$here/../../build/bin}
-scan=${HAIRLOD_ASSETS:-$here/../../../shared/assets}/heads/lee_perry_smith.obj
+cd "$(dirname "$0")/../.."
+bin=${HAIRLOD_BIN:-build/bin}
+scan=${HAIRLOD_ASSETS:-../shared/assets}/heads/lee_perry_smith.obj
 [ -x "$bin/hairsim" ] || { echo "run.sh: build first (make build): no $bin/hairsim" >&2; exit 2; }
 [ -f "$scan" ] || { echo "run.sh: the scan is missing: $scan (set HAIRLOD_ASSETS)" >&2; exit 2; }
-"$bin/scalp_tools" preprocess --input "$scan" --roots 100000 --out "$here/../../build/lod/scan_package" > /dev/null
-"$bin/hairsim" plan --scene "$here/scene.json" --out "$here" --samples 4 --divisors 1 --divisors 4 \
+"$bin/scalp_tools" preprocess --input "$scan" --roots 100000 --out build/lod/scan_package > /dev/null
+"$bin/hairsim" plan --scene results/lod/scene.json --out results/lod --samples 4 --divisors 1 --divisors 4 \
   --divisors 16 --divisors 64 --divisors 256 > /dev/null
-"$bin/hairsim" guides --scene "$here/scene.json" --guides 5000 --render-strands 100000 --render-points 20 \
-  --out "$here/full_head"
+"$bin/hairsim" guides --scene results/lod/scene.json --guides 5000 --render-strands 100000 --render-points 20 \
+  --out results/lod/full_head
