@@ -1,33 +1,63 @@
-# hairsim: skeletons, forces, integrators, LOD geometry. Never links CGAL.
-add_library(hairlod_sim STATIC
-  bench_stability.cpp
-  bench_table1.cpp
-  cluster_surface.cpp
-  forces.cpp
-  grow_skeletons.cpp
-  guides_command.cpp
-  guide_interpolation.cpp
-  hair_contact.cpp
-  hair_geometry.cpp
-  hair_view.cpp
-  head_motion.cpp
-  integrators.cpp
-  lod_geometry.cpp
-  lod_plan.cpp
-  lod_select.cpp
-  plan_command.cpp
-  run_command.cpp
-  run_scene.cpp
-  scalp_contact.cpp
-  scene.cpp
-  scene_sim.cpp
-  stability_command.cpp
-  strip_surface.cpp
-  table1_command.cpp
-  view_command.cpp
-)
-target_include_directories(hairlod_sim PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(hairlod_sim PUBLIC hairlod_core hairlod_render CLI11::CLI11 nlohmann_json::nlohmann_json PRIVATE hairlod_warnings OpenMP::OpenMP_CXX OpenMeshCore glfw OpenGL::OpenGL)
+# hairsim, in folders by the data's path; each folder a library with only
+# what it needs. Never links CGAL.
+#   physics  state, forces, integrators, contacts: Eigen and src/collision only
+#   scene    the scene file, head motion, growing skeletons, the stepper
+#   lod      levels of detail: geometry, selection, guides, how hair is drawn
+#   studies  Table 1, the stability study, the level plan
+#   cli      the commands and hairsim's main
+set(HAIRLOD_SIM_INCLUDES ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
 
-add_executable(hairsim main.cpp)
-target_link_libraries(hairsim PRIVATE hairlod_sim CLI11::CLI11 hairlod_warnings)
+add_library(hairlod_physics STATIC
+  physics/forces.cpp
+  physics/hair_contact.cpp
+  physics/integrators.cpp
+  physics/scalp_contact.cpp
+)
+target_include_directories(hairlod_physics PUBLIC ${HAIRLOD_SIM_INCLUDES})
+target_link_libraries(hairlod_physics PUBLIC hairlod_collision Eigen3::Eigen PRIVATE OpenMP::OpenMP_CXX hairlod_warnings)
+
+add_library(hairlod_scene STATIC
+  scene/grow_skeletons.cpp
+  scene/head_motion.cpp
+  scene/run_scene.cpp
+  scene/scene.cpp
+  scene/scene_sim.cpp
+)
+target_include_directories(hairlod_scene PUBLIC ${HAIRLOD_SIM_INCLUDES})
+target_link_libraries(hairlod_scene PUBLIC hairlod_physics hairlod_core nlohmann_json::nlohmann_json
+  PRIVATE OpenMP::OpenMP_CXX hairlod_warnings)
+
+add_library(hairlod_lod STATIC
+  lod/cluster_surface.cpp
+  lod/guide_interpolation.cpp
+  lod/hair_geometry.cpp
+  lod/hair_view.cpp
+  lod/lod_geometry.cpp
+  lod/lod_select.cpp
+  lod/strip_surface.cpp
+)
+target_include_directories(hairlod_lod PUBLIC ${HAIRLOD_SIM_INCLUDES})
+target_link_libraries(hairlod_lod PUBLIC hairlod_scene hairlod_render PRIVATE OpenMP::OpenMP_CXX OpenMeshCore hairlod_warnings)
+
+add_library(hairlod_studies STATIC
+  studies/bench_stability.cpp
+  studies/bench_table1.cpp
+  studies/lod_plan.cpp
+)
+target_include_directories(hairlod_studies PUBLIC ${HAIRLOD_SIM_INCLUDES})
+target_link_libraries(hairlod_studies PUBLIC hairlod_lod hairlod_scene hairlod_physics PRIVATE OpenMP::OpenMP_CXX hairlod_warnings)
+
+add_library(hairlod_sim_cli STATIC
+  cli/guides_command.cpp
+  cli/plan_command.cpp
+  cli/run_command.cpp
+  cli/stability_command.cpp
+  cli/table1_command.cpp
+  cli/view_command.cpp
+)
+target_include_directories(hairlod_sim_cli PUBLIC ${HAIRLOD_SIM_INCLUDES})
+target_link_libraries(hairlod_sim_cli PUBLIC hairlod_studies CLI11::CLI11 nlohmann_json::nlohmann_json
+  PRIVATE OpenMP::OpenMP_CXX glfw OpenGL::OpenGL hairlod_warnings)
+
+add_executable(hairsim cli/main.cpp)
+target_link_libraries(hairsim PRIVATE hairlod_sim_cli CLI11::CLI11 hairlod_warnings)

@@ -1,7 +1,6 @@
-# hairlod_core: geometry types, import, I/O, our own collision methods. No
-# CGAL here (it lives in scalp_tools/ and reference/); the simulator links
-# only this.
-add_library(hairlod_core STATIC
+# hairlod_collision: our own collision methods, on Eigen alone (and
+# header-only geometry types): the simulator's physics links only this.
+add_library(hairlod_collision STATIC
   collision/hair_broad_phase.cpp
   collision/point_scalp.cpp
   collision/rough_rectangles.cpp
@@ -9,6 +8,13 @@ add_library(hairlod_core STATIC
   collision/segment_box.cpp
   collision/segment_segment.cpp
   collision/swept_point_scalp.cpp
+)
+target_include_directories(hairlod_collision PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hairlod_collision PUBLIC Eigen3::Eigen PRIVATE OpenMP::OpenMP_CXX hairlod_warnings)
+
+# hairlod_core: geometry types, import, I/O. No CGAL here (it lives in
+# scalp_tools/ and reference/).
+add_library(hairlod_core STATIC
   core/sha256.cpp
   geometry/collapse_short_border_edges.cpp
   geometry/cross_sections.cpp
@@ -43,7 +49,7 @@ add_library(hairlod_core STATIC
 )
 target_include_directories(hairlod_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hairlod_core
-  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
+  PUBLIC hairlod_collision Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE assimp::assimp PkgConfig::STB TinyGLTF::TinyGLTF OpenMP::OpenMP_CXX hairlod_warnings)
 target_compile_definitions(hairlod_core PRIVATE
   HAIRLOD_PLOT_SCRIPT_DEFAULT="${CMAKE_CURRENT_SOURCE_DIR}/plot/plot.py")

@@ -33,18 +33,17 @@ add_executable(hairlod_tests
   scalp_tools/test_plausibility.cpp
   scalp_tools/test_preprocess_heads.cpp
   scalp_tools/test_root_uniformity.cpp
-  sim/test_guide_interpolation.cpp
-  sim/test_hair_surface.cpp
-  sim/test_head_motion.cpp
-  sim/test_integrators.cpp
-  sim/test_lod_geometry.cpp
-  sim/test_lod_select.cpp
-  sim/test_run_scene.cpp
-  sim/test_scene.cpp
-  sim/test_stability.cpp
+  sim/lod/test_guide_interpolation.cpp
+  sim/lod/test_hair_surface.cpp
+  sim/lod/test_lod_geometry.cpp
+  sim/lod/test_lod_select.cpp
+  sim/scene/test_head_motion.cpp
+  sim/scene/test_run_scene.cpp
+  sim/scene/test_scene.cpp
+  sim/studies/test_stability.cpp
 )
 target_include_directories(hairlod_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hairlod_tests PRIVATE scalp_tools_commands hairlod_reference hairlod_sim TinyGLTF::TinyGLTF GTest::gtest_main hairlod_warnings)
+target_link_libraries(hairlod_tests PRIVATE scalp_tools_commands hairlod_reference hairlod_sim_cli TinyGLTF::TinyGLTF GTest::gtest_main hairlod_warnings)
 target_compile_definitions(hairlod_tests PRIVATE
   HAIRLOD_ASSETS_DEFAULT="${HAIRLOD_ASSETS_DEFAULT}"
   HAIRLOD_ASSIMP_MODELS_DEFAULT="${HAIRLOD_ASSIMP_MODELS}"
@@ -53,5 +52,19 @@ target_compile_definitions(hairlod_tests PRIVATE
   HAIRLOD_GLTF_VALIDATOR_DIR="${PROJECT_BINARY_DIR}/tools/node_modules/gltf-validator")
 add_dependencies(hairlod_tests synthetic_head)
 gtest_discover_tests(hairlod_tests DISCOVERY_TIMEOUT 60)
+
+# The simulator's physics on its own: linked with nothing but hairlod_physics
+# (Eigen, src/collision, OpenMP) and GoogleTest, so it builds and runs where
+# GL, GLFW and OpenMesh are not installed; the test after it checks that.
+add_executable(hairlod_physics_tests
+  sim/physics/test_forces.cpp
+  sim/physics/test_hair_contact.cpp
+  sim/physics/test_integrators.cpp
+  sim/physics/test_scalp_contact.cpp
+)
+target_link_libraries(hairlod_physics_tests PRIVATE hairlod_physics GTest::gtest_main hairlod_warnings)
+gtest_discover_tests(hairlod_physics_tests DISCOVERY_TIMEOUT 60)
+add_test(NAME physics.links_no_gl_glfw_openmesh_assimp
+         COMMAND sh -c "! ldd \"$<TARGET_FILE:hairlod_physics_tests>\" | grep -Ei 'libGL|libEGL|glfw|OpenMesh|assimp'")
 
 include(cli/cli_tests.cmake)

@@ -91,7 +91,7 @@ TEST(SyntheticHead, ScalpIsAnAdultSizedCapThatExcludesFaceEarsAndNeck) {
   const TriMesh m = make_synthetic_head(p);
   const double scalp_cm2 = area(m, 1) * 1e4;
   // Human scalp: about 600-800 cm2 (DESIGN.md). The synthetic hairline keeps
-  // well clear of the ears, so it sits a little under that (543 cm2).
+  // well clear of the ears, so it sits at the low end of that (599 cm2).
   EXPECT_GT(scalp_cm2, 500);
   EXPECT_LT(scalp_cm2, 900);
   const HeadLandmarks landmarks = synthetic_head_landmarks(p);

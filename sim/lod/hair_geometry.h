@@ -1,0 +1,29 @@
+#pragma once
+// The strand representation (the paper: "by combining two consequent masses
+// of the skeleton via a line segment, the hair strand is automatically
+// obtained") as a GL LINES primitive: one segment per pair of consecutive
+// masses, each vertex with the strand's tangent as NORMAL (the renderer
+// shades lines by it), in a single hair colour.
+#include <vector>
+
+#include "gl/gl_buffers.h"
+#include "gl/read_package.h"
+#include "sim/lod/hair_surface.h"
+
+namespace hairlod {
+
+// The package's head and scalp moved to `pose` (head -> world): "head" and
+// "scalp" primitives as the renderer draws (and frames) them.
+std::vector<GlPrimitive> posed_head_primitives(const Package& package, const Eigen::Isometry3d& pose);
+
+GlPrimitive strand_lines_primitive(const std::vector<Eigen::Vector3f>& positions, int masses_per_strand);
+// The same into p, reusing its buffers: frame after frame nothing is allocated once they are big enough.
+void write_strand_lines(const std::vector<Eigen::Vector3f>& positions, int masses_per_strand, GlPrimitive& p);
+
+// A cluster's or a strip's surface as textured triangles: POSITION, NORMAL,
+// TANGENT, TEXCOORD_0, with the generated hair texture (about 30 strands
+// across, alpha between them) and its normal map for bump mapping.
+GlPrimitive surface_primitive(const HairSurface& surface, const std::string& name);
+void write_surface(const HairSurface& surface, const std::string& name, GlPrimitive& p);
+
+}  // namespace hairlod

@@ -1,0 +1,73 @@
+#include "sim/physics/hair_contact.h"
+
+namespace hairlod {
+namespace {
+
+void paper_response(HairState& s, const HairPhysics& p, const std::vector<ClosePair>& pairs, double dt) {
+  const double c = paper_response_coefficient(p);
+  for (const ClosePair& pr : pairs)
+    for (int i : {pr.i, pr.j})
+      if (!s.is_root(size_t(i))) s.v[size_t(i)] *= c * dt / s.mass_kg;  // zeroed, then the force for one step
+}
+
+void push_apart(HairState& s, const std::vector<ClosePair>& pairs, double tolerance_m, const StepInputs& in) {
+  // Each moved mass's position before the pushes, kept for the scalp test.
+  thread_local std::vector<Eigen::Vector3d> before;
+  thread_local std::vector<int> moved;
+  thread_local std::vector<char> is_moved;
+  moved.clear();
+  is_moved.assign(s.x.size(), 0);
+  before.resize(s.x.size());
+  for (const ClosePair& pr : pairs) {
+    const size_t i = size_t(pr.i), j = size_t(pr.j);
+    const Eigen::Vector3d d = s.x[j] - s.x[i];
+    const double len = d.norm();
+    const double wi = s.is_root(i) ? 0 : 1, wj = s.is_root(j) ? 0 : 1;
+    if (len == 0 || wi + wj == 0) continue;
+    for (const size_t k : {i, j})
+      if (!s.is_root(k) && !is_moved[k]) is_moved[k] = 1, before[k] = s.x[k], moved.push_back(int(k));
+    const Eigen::Vector3d u = d / len;
+    const double push = (tolerance_m - len) / (wi + wj);
+    s.x[i] -= wi * push * u;
+    s.x[j] += wj * push * u;
+    const double closing = (s.v[j] - s.v[i]).dot(u);
+    if (closing < 0) {
+      s.v[i] += wi / (wi + wj) * closing * u;
+      s.v[j] -= wj / (wi + wj) * closing * u;
+    }
+  }
+  if (!in.scalp) return;
+  // A mass pushed through the scalp goes back out: its whole move, from
+  // where it was to where the pushes left it, is tested (one query per mass).
+  const ScalpContact::StepPoses poses(in.pose0, in.pose0);
+  const int count = int(moved.size());
+  const int* const ids = moved.data();  // thread_local: the workers must not name them
+  const Eigen::Vector3d* const from = before.data();
+#pragma omp parallel for schedule(static) num_threads(in.threads) if (in.threads > 1)
+  for (int m = 0; m < count; ++m) {
+    const size_t k = size_t(ids[m]);
+    push_out_of_scalp(*in.scalp, poses, *in.physics, from[k], s.x[k], nullptr);
+  }
+}
+
+}  // namespace
+
+int resolve_hair_contacts(HairState& s, const StepInputs& in, BroadPhase method, double tolerance_m) {
+  // The broad phase reads the positions in place: lent to its struct and back.
+  StrandSet set;
+  set.masses_per_strand = s.masses_per_strand;
+  set.positions.swap(s.x);
+  std::vector<ClosePair> pairs;
+  try {
+    pairs = close_pairs(set, tolerance_m, method, nullptr, in.threads);
+  } catch (...) {
+    s.x.swap(set.positions);
+    throw;
+  }
+  s.x.swap(set.positions);
+  if (in.response == ContactResponse::paper) paper_response(s, *in.physics, pairs, in.dt);
+  else push_apart(s, pairs, tolerance_m, in);
+  return int(pairs.size());
+}
+
+}  // namespace hairlod

@@ -1,0 +1,23 @@
+#pragma once
+// Hair-hair collision in the simulator: close mass pairs on different
+// skeletons (collision/hair_broad_phase.h), then the step's response
+// (StepInputs::response):
+//   paper       the same response as the scalp's (section 2.2: "the
+//               specified response forces of Figure 6 are applied to the
+//               collided mass"): velocity copied and zeroed, the force
+//               paper_response_coefficient * v_before applied for one step
+//   projection  the two masses pushed apart along their join to the
+//               tolerance distance (half each; a root does not move), pair
+//               after pair, their relative velocity along the join removed
+//               if closing; then every moved mass whose whole move went
+//               through the scalp (head at pose0) is pushed back out
+#include "collision/hair_broad_phase.h"
+#include "sim/physics/integrators.h"
+
+namespace hairlod {
+
+// Finds the pairs of the current positions by `method` and responds.
+// Returns the number of pairs.
+int resolve_hair_contacts(HairState& s, const StepInputs& in, BroadPhase method, double tolerance_m);
+
+}  // namespace hairlod

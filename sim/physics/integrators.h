@@ -1,0 +1,57 @@
+#pragma once
+// One time step of the hair, behind one interface. Every integrator pins the
+// roots to the head (x_root = pose1 * root_head, v_root its velocity over
+// the step), moves the other masses, and applies the scalp contact response
+// chosen (StepInputs::response): the paper's before it moves the masses,
+// the projection after (follow-the-leader: inside its sweep).
+//   paper           the paper's: v += a dt, x += v dt (semi-implicit Euler)
+//   verlet          velocity Verlet: x += v dt + a dt^2 / 2, v += (a + a') dt / 2
+//   implicit_euler  linearly implicit (backward) Euler, one Newton step per
+//                   strand: (M - dt C - dt^2 K) dv = dt (f + dt K v), K the
+//                   springs' stiffness matrix with the transverse part
+//                   dropped for compressed springs (Choi and Ko 2002), a
+//                   block-tridiagonal (banded) solve per strand
+//   xpbd            extended position-based dynamics (Macklin et al. 2016):
+//                   predict, project each segment's distance constraint with
+//                   compliance 1 / k (xpbd_iterations Gauss-Seidel sweeps),
+//                   v = (x - x_old) / dt
+//   ftl             dynamic follow-the-leader (Mueller et al. 2012): predict,
+//                   place each mass at rest length from its projected
+//                   parent, velocity corrected by -damping * d_{i+1} / dt
+#include <string>
+#include <vector>
+
+#include "sim/physics/hair_state.h"
+#include "sim/physics/scalp_contact.h"
+
+namespace hairlod {
+
+enum class Integrator { paper, verlet, implicit_euler, xpbd, ftl };
+const char* integrator_name(Integrator i);  // paper, verlet, implicit_euler, xpbd, ftl
+
+struct StepInputs {
+  const HairPhysics* physics = nullptr;
+  Eigen::Isometry3d pose0 = Eigen::Isometry3d::Identity(), pose1 = Eigen::Isometry3d::Identity();  // head -> world
+  const ScalpContact* scalp = nullptr;          // none when null
+  ContactResponse response = ContactResponse::projection;
+  double dt = 1.0 / 30;
+  double ftl_damping = 0.9;                     // ftl's s_damping
+  int xpbd_iterations = 4;                      // Gauss-Seidel sweeps per (sub)step
+  int threads = 1;                              // ftl: strands in parallel (same answer for any count)
+};
+
+// What a step reports.
+struct StepStats {
+  int scalp_contacts = 0;
+};
+
+// Reused buffers (no allocation per step once sized; implicit Euler still
+// builds its sparse matrices each step).
+struct StepScratch {
+  std::vector<Eigen::Vector3d> f, x_prev, a_prev, v_now, predicted;
+  std::vector<double> lambda;  // xpbd: per segment
+};
+
+StepStats step(Integrator method, HairState& s, const StepInputs& in, StepScratch& scratch);
+
+}  // namespace hairlod

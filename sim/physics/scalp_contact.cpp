@@ -1,0 +1,119 @@
+#include "sim/physics/scalp_contact.h"
+
+#include "collision/sdf_grid.h"
+#include "collision/swept_point_scalp.h"
+
+namespace hairlod {
+
+struct ScalpContact::Impl {
+  ScalpMethod method = ScalpMethod::none;
+  std::unique_ptr<PointScalpCollider> point;
+  std::unique_ptr<SdfGridCollider> sdf;
+  std::unique_ptr<SweptPointScalpCollider> swept;
+
+  PointHit at(const Eigen::Vector3d& p) const {
+    if (point) return point->query(p);
+    if (sdf) return sdf->query(p);
+    if (swept) {
+      const SweptHit h = swept->query(p, p);
+      return {h.hit, h.face, h.point, h.normal, 0};
+    }
+    return {};
+  }
+};
+
+ScalpContact::ScalpContact(const TriMesh& scalp, ScalpMethod method, const ShellParams& shell)
+    : impl_(std::make_unique<Impl>()) {
+  impl_->method = method;
+  switch (method) {
+    case ScalpMethod::none: break;
+    case ScalpMethod::paper_exhaustive:
+      impl_->point = std::make_unique<PointScalpCollider>(scalp, shell, PointScalpMethod::exhaustive);
+      break;
+    case ScalpMethod::paper_binary_search:
+      impl_->point = std::make_unique<PointScalpCollider>(scalp, shell, PointScalpMethod::binary_search);
+      break;
+    case ScalpMethod::bvh:
+      impl_->point = std::make_unique<PointScalpCollider>(scalp, shell, PointScalpMethod::bvh);
+      break;
+    case ScalpMethod::sdf_grid: impl_->sdf = std::make_unique<SdfGridCollider>(scalp, shell); break;
+    case ScalpMethod::swept: impl_->swept = std::make_unique<SweptPointScalpCollider>(scalp, shell); break;
+  }
+}
+
+ScalpContact::~ScalpContact() = default;
+ScalpContact::ScalpContact(ScalpContact&&) noexcept = default;
+ScalpMethod ScalpContact::method() const { return impl_->method; }
+
+bool ScalpContact::touching(const Eigen::Isometry3d& head_from_world, const Eigen::Vector3d& x) const {
+  return impl_->method != ScalpMethod::none && impl_->at(head_from_world * x).hit;
+}
+
+bool ScalpContact::reached(const StepPoses& poses, const Eigen::Vector3d& x0, const Eigen::Vector3d& x1,
+                           Eigen::Vector3d& surface, Eigen::Vector3d& normal) const {
+  const Impl& im = *impl_;
+  if (im.method == ScalpMethod::none) return false;
+  const Eigen::Isometry3d& pose1 = poses.pose1;
+  const Eigen::Vector3d h1 = poses.head_from_world1 * x1;
+  if (im.swept) {
+    const SweptHit h = im.swept->query(poses.head_from_world0 * x0, h1);
+    if (!h.hit) return false;
+    // Where the path met the scalp (the first contact): a mass is never put
+    // anywhere its path did not go.
+    surface = pose1 * h.point, normal = pose1.linear() * h.normal;
+    return true;
+  }
+  const PointHit h = im.at(h1);
+  if (!h.hit) return false;
+  surface = pose1 * h.closest, normal = pose1.linear() * h.normal;
+  return true;
+}
+
+int paper_scalp_response(HairState& s, const HairPhysics& p, const ScalpContact& scalp,
+                         const Eigen::Isometry3d& pose, std::vector<Eigen::Vector3d>& f) {
+  if (scalp.method() == ScalpMethod::none) return 0;
+  const double c = paper_response_coefficient(p);
+  int contacts = 0;
+  const Eigen::Isometry3d head_from_world = pose.inverse();
+  for (size_t i = 0; i < s.x.size(); ++i) {
+    if (s.is_root(i) || !scalp.touching(head_from_world, s.x[i])) continue;
+    const Eigen::Vector3d before = s.v[i];
+    s.v[i].setZero();
+    f[i] += c * before;
+    ++contacts;
+  }
+  return contacts;
+}
+
+void put_outside(const Eigen::Vector3d& surface, const Eigen::Vector3d& n, Eigen::Vector3d& x, bool along_normal) {
+  const double height = (x - surface).dot(n);
+  if (height < kSkin_m) x = along_normal ? Eigen::Vector3d(x + (kSkin_m - height) * n) : Eigen::Vector3d(surface + kSkin_m * n);
+}
+
+bool push_out_of_scalp(const ScalpContact& scalp, const ScalpContact::StepPoses& poses, const HairPhysics& p,
+                       const Eigen::Vector3d& x0, Eigen::Vector3d& x, Eigen::Vector3d* v, bool along_normal) {
+  Eigen::Vector3d surface, n;
+  if (!scalp.reached(poses, x0, x, surface, n)) return false;
+  put_outside(surface, n, x, along_normal);
+  if (!v) return true;
+  const double vn = v->dot(n);
+  if (vn < 0) {
+    *v -= vn * n;
+    const Eigen::Vector3d vt = *v - v->dot(n) * n;
+    const double t = vt.norm(), cut = p.coulomb_mu * -vn;
+    *v -= t > cut ? Eigen::Vector3d((cut / t) * vt) : vt;
+  }
+  return true;
+}
+
+int project_out_of_scalp(HairState& s, const std::vector<Eigen::Vector3d>& x_prev, const HairPhysics& p,
+                         const ScalpContact& scalp, const Eigen::Isometry3d& pose0, const Eigen::Isometry3d& pose1) {
+  if (scalp.method() == ScalpMethod::none) return 0;
+  const ScalpContact::StepPoses poses(pose0, pose1);
+  int touched = 0;
+  for (size_t i = 0; i < s.x.size(); ++i)
+    if (!s.is_root(i) && push_out_of_scalp(scalp, poses, p, x_prev[i], s.x[i], &s.v[i])) ++touched;
+  return touched;
+}
+
+}  // namespace hairlod

@@ -1,0 +1,81 @@
+#pragma once
+// Masses against the scalp, which moves with the head: queries are taken
+// into the head frame, answered by one of the collision issue's methods,
+// and the answers brought back. Two responses:
+//   paper       (section 2.1) a mass in contact has its velocity copied and
+//               zeroed, then friction, absorption (along the copied velocity)
+//               and repulsion (against it) forces proportional to its speed
+//   projection  the standard response: a mass that reached the scalp during
+//               the step is put back on the surface, its inward normal
+//               velocity removed and its tangential velocity reduced by
+//               Coulomb friction, |dv_t| <= mu |dv_n|
+#include <memory>
+
+#include "collision/point_scalp.h"
+#include "sim/physics/hair_state.h"
+
+namespace hairlod {
+
+enum class ScalpMethod { none, paper_exhaustive, paper_binary_search, bvh, sdf_grid, swept };
+enum class ContactResponse { paper, projection };
+
+class ScalpContact {
+ public:
+  // scalp in the head frame. swept needs no shell; the others use `shell`.
+  ScalpContact(const TriMesh& scalp, ScalpMethod method, const ShellParams& shell = {});
+  ~ScalpContact();
+  ScalpContact(ScalpContact&&) noexcept;
+  ScalpMethod method() const;
+
+  // Is the mass at world position x touching the scalp? head_from_world
+  // is the inverse of the head's pose.
+  bool touching(const Eigen::Isometry3d& head_from_world, const Eigen::Vector3d& x) const;
+
+  // The head's poses over a step and their inverses, computed once a step.
+  struct StepPoses {
+    Eigen::Isometry3d pose1, head_from_world0, head_from_world1;
+    StepPoses(const Eigen::Isometry3d& pose0, const Eigen::Isometry3d& p1)
+        : pose1(p1), head_from_world0(pose0.inverse()), head_from_world1(p1.inverse()) {}
+  };
+
+  // Did the mass moving from x0 (head at pose0) to x1 (head at pose1) reach
+  // the scalp? Discrete methods test x1; swept follows the path in the head
+  // frame. On contact: the surface point and outward normal, world frame.
+  bool reached(const StepPoses& poses, const Eigen::Vector3d& x0, const Eigen::Vector3d& x1, Eigen::Vector3d& surface,
+               Eigen::Vector3d& normal) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// The paper's response at the start of a step: for every non-root mass
+// touching the scalp, v is zeroed and (friction + absorption - repulsion)
+// * v_before is added to f. Returns the number of masses in contact.
+int paper_scalp_response(HairState& s, const HairPhysics& p, const ScalpContact& scalp,
+                         const Eigen::Isometry3d& pose, std::vector<Eigen::Vector3d>& f);
+
+// Masses are put back this far outside the surface (hair's own thickness and
+// a margin), so a resting mass is not left exactly on it.
+inline constexpr double kSkin_m = 0.0005;
+
+// x behind a contact (surface point and outward normal n, world frame), or
+// closer to it than the skin, goes back to the contact point plus the skin,
+// or with along_normal = true out along n by its depth.
+void put_outside(const Eigen::Vector3d& surface, const Eigen::Vector3d& n, Eigen::Vector3d& x, bool along_normal = false);
+
+// The projection response for one mass that moved from x0 to x: on contact,
+// if x ended behind the surface it goes back to the contact point (plus the
+// skin), or with along_normal = true it moves out along the contact's
+// normal by its depth (a short move for a short path, e.g. a segment from
+// its parent); v (when given) loses its inward normal part and Coulomb
+// friction acts on the rest. Returns whether it touched.
+bool push_out_of_scalp(const ScalpContact& scalp, const ScalpContact::StepPoses& poses, const HairPhysics& p,
+                       const Eigen::Vector3d& x0, Eigen::Vector3d& x, Eigen::Vector3d* v, bool along_normal = false);
+
+// The projection response after a step from x_prev, for every non-root
+// mass. Returns the number of masses that touched.
+int project_out_of_scalp(HairState& s, const std::vector<Eigen::Vector3d>& x_prev, const HairPhysics& p,
+                         const ScalpContact& scalp, const Eigen::Isometry3d& pose0, const Eigen::Isometry3d& pose1);
+
+}  // namespace hairlod

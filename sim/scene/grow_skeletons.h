@@ -1,0 +1,41 @@
+#pragma once
+// One base skeleton per chosen root (the paper: ~80 masses per hair
+// segment). Strands are taken from the package's roots by a seeded
+// shuffle. Each is draped from its root: it walks downhill around
+// `drape_centre` (the tangent of steepest descent on the sphere through the
+// current mass) to the centre's equator, then hangs straight down, every
+// mass kept 2 mm outside the scalp (the scalp as a radius per direction
+// from the centre, read off all the package's roots). It starts resting on
+// the head rather than sticking out or through it; the simulator then lets
+// it settle.
+#include <cstdint>
+
+#include "gl/read_package.h"
+#include "sim/physics/hair_state.h"
+
+namespace hairlod {
+
+struct GrowParams {
+  int strands = 100;
+  int masses = 80;
+  double length_m = 0.25;
+  double strand_mass_kg = 0.001;
+  uint32_t seed = 1;
+  // Clusters (the paper): three skeletons per root, placed left, right and
+  // behind around the root (cluster_offset_m along the scalp), strand after
+  // strand; 1 for plain strands.
+  int skeletons_per_root = 1;
+  double cluster_offset_m = 0.003;
+  Eigen::Vector3d drape_centre = Eigen::Vector3d::Zero();  // see drape_centre()
+};
+
+// A centre for the drape: the middle of the scalp's box, lowered by 40 % of
+// its height (near the cranium's centre for a scalp that reaches the ears).
+Eigen::Vector3d drape_centre(const TriMesh& scalp);
+
+// In the head frame (the identity pose); `strands` roots give strands *
+// skeletons_per_root skeletons. Throws Error when the package has fewer
+// roots than strands asked.
+HairState grow_skeletons(const PackageRoots& roots, const GrowParams& params);
+
+}  // namespace hairlod

@@ -1,0 +1,203 @@
+#pragma once
+// The simulator's scene file: which package (head, scalp, roots) to grow hair
+// on, the hair, the head's motion, the forces, the integrator, the collision
+// methods and the outputs. Plain structs with the file's defaults; the JSON
+// keys carry their units (length_m, frame_s) and so do the fields.
+//
+// Every key is optional except "package". A key the reader does not know, a
+// value of the wrong type or out of range is an Error naming the file and the
+// full key path ("scene.json: unknown key \"forces.airfriction\" (did you mean
+// ...)"), so a typo never silently falls back to a default.
+#include <Eigen/Core>
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "sim/physics/integrators.h"
+
+namespace hairlod {
+
+// Enum names are the scene file's strings; *_name returns a static string,
+// parse_* returns nullopt for anything else. The kAll* arrays list every
+// value in declaration order (scene.cpp checks), e.g. for a bench to loop.
+enum class Representation { strands, clusters };
+enum class MotionPreset { none, shake, nod, turn };
+// The simulator's own enums (sim/physics/integrators.h, sim/physics/scalp_contact.h) under the scene's names.
+using ContactModel = ContactResponse;
+using ScalpCollision = ScalpMethod;
+enum class HairCollision { none, paper_exhaustive, paper_strand_boxes, uniform_grid };
+
+inline constexpr Representation kAllRepresentations[] = {Representation::strands, Representation::clusters};
+inline constexpr MotionPreset kAllMotionPresets[] = {MotionPreset::none, MotionPreset::shake, MotionPreset::nod,
+                                                     MotionPreset::turn};
+inline constexpr Integrator kAllIntegrators[] = {Integrator::paper, Integrator::verlet, Integrator::implicit_euler,
+                                                 Integrator::xpbd, Integrator::ftl};
+inline constexpr ContactModel kAllContactModels[] = {ContactModel::paper, ContactModel::projection};
+inline constexpr ScalpCollision kAllScalpCollisions[] = {
+    ScalpCollision::none, ScalpCollision::paper_exhaustive, ScalpCollision::paper_binary_search,
+    ScalpCollision::bvh,  ScalpCollision::sdf_grid,         ScalpCollision::swept};
+inline constexpr HairCollision kAllHairCollisions[] = {HairCollision::none, HairCollision::paper_exhaustive,
+                                                       HairCollision::paper_strand_boxes, HairCollision::uniform_grid};
+
+std::string_view representation_name(Representation v);
+std::string_view motion_preset_name(MotionPreset v);
+std::string_view contact_model_name(ContactModel v);
+std::string_view scalp_collision_name(ScalpCollision v);
+std::string_view hair_collision_name(HairCollision v);
+
+std::optional<Representation> parse_representation(std::string_view text);
+std::optional<MotionPreset> parse_motion_preset(std::string_view text);
+std::optional<Integrator> parse_integrator(std::string_view text);
+std::optional<ContactModel> parse_contact_model(std::string_view text);
+std::optional<ScalpCollision> parse_scalp_collision(std::string_view text);
+std::optional<HairCollision> parse_hair_collision(std::string_view text);
+
+struct HairSpec {
+  int strands = 100;                      // 1 .. 1e6 base skeletons
+  int masses = 80;                        // 2 .. 10000 per skeleton (the paper's 80)
+  double length_m = 0.25;                 // > 0, rest length of a skeleton
+  double strand_mass_kg = 0.001;          // > 0, total mass of a skeleton
+  double stiffness_n_per_m = 500.0;       // > 0, spring stiffness between masses
+  double spring_damping_n_s_per_m = 0.0;  // >= 0
+  double bending_n_per_m = 0.0;               // >= 0
+  Representation representation = Representation::strands;
+  std::uint64_t seed = 1;                 // for every random choice in growing the hair
+  bool operator==(const HairSpec&) const = default;
+};
+
+// One pose of the head: rotation_deg is XYZ Euler angles in degrees applied
+// as R = Rz * Ry * Rx (x first), about the head frame's origin.
+struct Keyframe {
+  double t_s = 0.0;
+  Eigen::Vector3d rotation_deg = Eigen::Vector3d::Zero();
+  Eigen::Vector3d translation_m = Eigen::Vector3d::Zero();
+  bool operator==(const Keyframe&) const = default;
+};
+
+// Either a preset (keyframes empty) or keyframes (non-empty, sorted strictly
+// by t_s). With keyframes the preset fields are unused: parse_scene leaves
+// them at their defaults and scene_to_json does not write them.
+struct MotionSpec {
+  MotionPreset preset = MotionPreset::none;
+  double amplitude_deg = 30.0;  // 0 .. 180
+  double frequency_hz = 1.0;    // (0, 100]
+  std::vector<Keyframe> keyframes;
+  bool operator==(const MotionSpec&) const = default;
+};
+
+struct WindSpec {
+  Eigen::Vector3d velocity_mps = Eigen::Vector3d::Zero();  // world frame
+  bool operator==(const WindSpec&) const = default;
+};
+
+struct TimeSpec {
+  double frame_s = 1.0 / 30.0;  // (0, 1], one output frame
+  int substeps = 1;             // 1 .. 10000 integration steps per frame
+  double duration_s = 3.0;      // (0, 3600]
+  bool operator==(const TimeSpec&) const = default;
+};
+
+struct ForcesSpec {
+  double gravity_mps2 = 9.81;             // 0 .. 100, along the world's -Y
+  double air_friction_n_s_per_m = 1e-5;   // >= 0
+  double scalp_friction = 0.0;            // >= 0
+  double scalp_absorption = 0.0;          // >= 0
+  double scalp_repulsion = 0.0;           // >= 0
+  ContactModel contact = ContactModel::paper;
+  double coulomb_mu = 0.3;                // >= 0
+  bool operator==(const ForcesSpec&) const = default;
+};
+
+// What the masses collide with: the whole head mesh, or only the scalp patch
+// (the paper's: hair that slips below the hairline then meets nothing).
+enum class CollisionSurface { head, scalp };
+inline constexpr CollisionSurface kAllCollisionSurfaces[] = {CollisionSurface::head, CollisionSurface::scalp};
+std::string_view collision_surface_name(CollisionSurface v);
+
+struct CollisionSpec {
+  ScalpCollision scalp = ScalpCollision::none;
+  CollisionSurface surface = CollisionSurface::head;
+  HairCollision hair = HairCollision::none;
+  double hair_tolerance_m = 0.002;   // > 0
+  double shell_thickness_m = 0.002;  // > 0
+  bool operator==(const CollisionSpec&) const = default;
+};
+
+struct OutputsSpec {
+  int frames_every = 1;                    // 1 .. 1e6: record every n-th frame
+  std::vector<int> render_frames;          // frame indices (>= 0) to render as PNG
+  std::array<int, 2> render_size{480, 480};  // width, height, each 16 .. 8192
+  bool operator==(const OutputsSpec&) const = default;
+};
+
+// How the hair is drawn in renders and the viewer: its level of detail
+// (sim/lod/lod_select.h, sim/lod/lod_geometry.h), the strands' highlight and the
+// camera. With camera keys the camera moves linearly between them (held
+// before the first and after the last); without, it frames the head from
+// the side.
+enum class LevelChoice { by_distance, by_width, strands, clusters, strips };
+inline constexpr LevelChoice kAllLevelChoices[] = {LevelChoice::by_distance, LevelChoice::by_width,
+                                                   LevelChoice::strands, LevelChoice::clusters, LevelChoice::strips};
+// "by_distance", "by_width" (a cluster's projected width), "strands", "clusters", "strips"
+std::string_view level_choice_name(LevelChoice v);
+
+struct CameraKey {
+  double t_s = 0.0;
+  Eigen::Vector3d eye_m = Eigen::Vector3d(0, 0, 1), target_m = Eigen::Vector3d::Zero();  // world frame
+  bool operator==(const CameraKey&) const = default;
+};
+
+struct RenderSpec {
+  LevelChoice level = LevelChoice::by_distance;
+  double clusters_from_m = 1.5;  // > 0: camera to a segment's root
+  double strips_from_m = 4.0;    // > clusters_from_m
+  double strands_from_px = 24;   // by_width: strands while a cluster is this wide on screen
+  double clusters_from_px = 4;   // < strands_from_px; strips below
+  double hysteresis = 0.1;       // [0, 0.5)
+  bool kajiya_kay = true;
+  double fov_deg = 30.0;         // (1, 150)
+  std::vector<CameraKey> camera;  // sorted strictly by t_s
+  bool operator==(const RenderSpec&) const = default;
+};
+
+struct Scene {
+  std::filesystem::path package;  // absolute: a scalp_tools preprocess output folder
+  HairSpec hair;
+  MotionSpec motion;
+  WindSpec wind;
+  TimeSpec time;
+  Integrator integrator = Integrator::paper;
+  ForcesSpec forces;
+  CollisionSpec collision;
+  OutputsSpec outputs;
+  RenderSpec render;
+  int threads = 0;  // 0 .. 1024 strands stepped in parallel (0: every core); the frames do not depend on it
+  bool operator==(const Scene&) const = default;
+};
+
+// threads resolved: 0 is the machine's hardware threads.
+int scene_threads(const Scene& s);
+
+// Output frames of the run: duration over frame length, rounded, at least 1.
+int scene_frames(const Scene& s);
+
+// Reads and checks a scene file; errors start with the file's path. The
+// package path is taken relative to the file's folder (not checked to exist).
+Scene read_scene(const std::filesystem::path& file);
+
+// Checks a parsed scene. base_dir: the folder a relative package path is
+// relative to; file_label: what error messages start with ("scene.json").
+Scene parse_scene(const nlohmann::json& j, const std::filesystem::path& base_dir, const std::string& file_label);
+
+// Every field, in the file's format, to record the effective scene beside the
+// outputs. The package is written relative to `written_in` (the folder the
+// JSON goes to, so a recorded scene names no machine's path), or absolute when
+// that is empty: parse_scene(scene_to_json(s, dir), dir) == s.
+nlohmann::json scene_to_json(const Scene& scene, const std::filesystem::path& written_in = {});
+
+}  // namespace hairlod

@@ -1,0 +1,60 @@
+// Hair-hair contact in the simulator (sim/physics/hair_contact.h): which
+// pairs are found, and what the projection response leaves, on two strands
+// whose tips are known distances apart.
+#include "sim/physics/hair_contact.h"
+
+#include <gtest/gtest.h>
+
+using namespace hairlod;
+
+namespace {
+
+// Two strands of three masses hanging from roots 10 cm apart; their tips
+// are brought `gap_m` apart along X, at 5 cm below the roots' midpoint.
+HairState two_strands(double gap_m) {
+  HairState s;
+  s.masses_per_strand = 3;
+  s.rest_length_m = 0.05;
+  s.mass_kg = 1e-5;
+  const Eigen::Vector3d a(-0.05, 0, 0), b(0.05, 0, 0), meet(0, -0.05, 0), half(0.5 * gap_m, 0, 0);
+  s.x = {a, 0.5 * (a + meet - half), meet - half, b, 0.5 * (b + meet + half), meet + half};
+  s.v.assign(6, Eigen::Vector3d::Zero());
+  s.root_head = {a, b};
+  s.normal_head = {Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitY()};
+  return s;
+}
+
+}  // namespace
+
+TEST(HairContact, EveryBroadPhaseFindsTheOnePairOfDifferentStrandsWithinTheTolerance) {
+  HairPhysics p;
+  StepInputs in;
+  in.physics = &p;
+  in.response = ContactResponse::projection;
+  for (BroadPhase b : {BroadPhase::exhaustive, BroadPhase::strand_boxes, BroadPhase::uniform_grid}) {
+    HairState near = two_strands(0.001), far = two_strands(0.004);
+    // Masses of one strand are never a pair, however close (its own segments are 5 cm here).
+    EXPECT_EQ(resolve_hair_contacts(near, in, b, 0.002), 1) << broad_phase_name(b);
+    EXPECT_EQ(resolve_hair_contacts(far, in, b, 0.002), 0) << broad_phase_name(b);
+  }
+}
+
+TEST(HairContact, ProjectionPushesAPairApartToTheToleranceAndStopsItsClosingSpeed) {
+  HairPhysics p;
+  StepInputs in;
+  in.physics = &p;
+  in.response = ContactResponse::projection;
+  HairState s = two_strands(0.001);
+  s.v[2] = Eigen::Vector3d(1, 0.5, 0), s.v[5] = Eigen::Vector3d(-1, 0, 0);  // closing at 2 m/s along X
+  const HairState before = s;
+  ASSERT_EQ(resolve_hair_contacts(s, in, BroadPhase::uniform_grid, 0.002), 1);
+  EXPECT_NEAR((s.x[5] - s.x[2]).norm(), 0.002, 1e-12);
+  // Half each, along their join.
+  EXPECT_LT((s.x[2] - (before.x[2] - Eigen::Vector3d(0.0005, 0, 0))).norm(), 1e-12);
+  EXPECT_LT((s.x[5] - (before.x[5] + Eigen::Vector3d(0.0005, 0, 0))).norm(), 1e-12);
+  // No closing speed along the join is left; the rest of the motion is kept.
+  EXPECT_GE((s.v[5] - s.v[2]).x(), -1e-12);
+  EXPECT_NEAR(s.v[2].y(), 0.5, 1e-12);
+  // Nothing else moved.
+  for (int i : {0, 1, 3, 4}) EXPECT_EQ(s.x[size_t(i)], before.x[size_t(i)]) << i;
+}

@@ -1,0 +1,161 @@
+// The integrators against what the issue asks of them: the paper's explicit
+// integrator stable below dt = 2 sqrt(m/k) and not above it, rest length
+// held by the position-based ones, roots pinned exactly to a moving head,
+// bit-identical reruns.
+#include "sim/physics/integrators.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sim/physics/forces.h"
+#include "strands.h"
+
+using namespace hairlod;
+
+namespace {
+
+// One free mass on a spring to a pinned root: the oscillator whose explicit
+// stability limit is dt = 2 / omega = 2 sqrt(m / k).
+HairState oscillator(double mass, double stretch) {
+  HairState s;
+  s.masses_per_strand = 2;
+  s.rest_length_m = 0.01;
+  s.mass_kg = mass;
+  s.x = {Eigen::Vector3d::Zero(), Eigen::Vector3d(0, -(0.01 + stretch), 0)};
+  s.v = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  s.root_head = {Eigen::Vector3d::Zero()};
+  s.normal_head = {Eigen::Vector3d::UnitY()};
+  return s;
+}
+
+// Largest energy over `steps` steps of the paper's integrator, relative to the start.
+double energy_growth(double dt, double mass, double k, int steps) {
+  HairState s = oscillator(mass, 0.001);
+  HairPhysics p;
+  p.gravity_mps2 = 0, p.air_friction_n_s_per_m = 0, p.stiffness_n_per_m = k;
+  StepInputs in;
+  in.physics = &p, in.dt = dt;
+  StepScratch w;
+  const double e0 = total_energy(s, p);
+  double worst = 1;
+  for (int i = 0; i < steps; ++i) {
+    step(Integrator::paper, s, in, w);
+    const double e = total_energy(s, p) / e0;
+    if (!std::isfinite(e)) return INFINITY;
+    worst = std::max(worst, e);
+  }
+  return worst;
+}
+
+}  // namespace
+
+TEST(Integrators, PaperExplicitLimitIsTwoSqrtMOverK) {
+  const double m = 1e-5, k = 500, limit = 2 * std::sqrt(m / k);
+  // Bounded at small dt: semi-implicit Euler's energy error stays O(omega dt).
+  EXPECT_LT(energy_growth(0.1 * limit, m, k, 20000), 1.2);
+  EXPECT_LT(energy_growth(0.9 * limit, m, k, 20000), 20.0);
+  EXPECT_GT(energy_growth(1.05 * limit, m, k, 2000), 1e6);
+  // Bisection for the largest dt whose energy stays within 100x over 4000 steps.
+  double lo = 0.5 * limit, hi = 1.5 * limit;
+  for (int i = 0; i < 30; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (energy_growth(mid, m, k, 4000) < 100 ? lo : hi) = mid;
+  }
+  std::printf("stability limit found %.6g s, 2 sqrt(m/k) = %.6g s (ratio %.4f)\n", lo, limit, lo / limit);
+  EXPECT_NEAR(lo / limit, 1.0, 0.02);
+}
+
+// Stretch of 10 hanging strands after 2 s.
+double hanging_stretch(Integrator method, double dt, int xpbd_iterations) {
+  HairState s = test::hanging_strands(10);
+  HairPhysics p;
+  StepInputs in;
+  in.physics = &p, in.dt = dt, in.xpbd_iterations = xpbd_iterations;
+  StepScratch w;
+  for (int i = 0; i < int(std::lround(2.0 / dt)); ++i) step(method, s, in, w);
+  return max_stretch(s);
+}
+
+TEST(Integrators, PositionBasedOnesHoldRestLength) {
+  // Follow-the-leader places every mass at rest length by construction.
+  const double ftl = hanging_stretch(Integrator::ftl, 1.0 / 240, 0);
+  // XPBD converges only with small steps: at 4 substeps of a 1/60 s frame
+  // and 4 sweeps its 80-mass chains are far from converged (printed, the
+  // stability study charts it); at 64 substeps and 20 sweeps it reaches the
+  // springs' own compliance, weight / k = 0.6 % at the root.
+  const double xpbd_coarse = hanging_stretch(Integrator::xpbd, 1.0 / 240, 4);
+  const double xpbd = hanging_stretch(Integrator::xpbd, 1.0 / 3840, 20);
+  std::printf("stretch after 2 s hanging: ftl %.4f %%, xpbd %.3f %% (dt 1/3840 s, 20 sweeps), "
+              "xpbd %.1f %% (dt 1/240 s, 4 sweeps)\n", 100 * ftl, 100 * xpbd, 100 * xpbd_coarse);
+  EXPECT_LT(ftl, 1e-9);
+  EXPECT_LT(xpbd, 0.01);
+}
+
+TEST(Integrators, RootsFollowTheHeadExactly) {
+  for (Integrator method : {Integrator::paper, Integrator::verlet, Integrator::implicit_euler, Integrator::xpbd,
+                            Integrator::ftl}) {
+    HairState s = test::hanging_strands(5, 20);
+    HairPhysics p;
+    StepInputs in;
+    in.physics = &p, in.dt = 1e-4;
+    StepScratch w;
+    for (int i = 1; i <= 50; ++i) {
+      in.pose0 = in.pose1;
+      in.pose1 = Eigen::Translation3d(0.001 * i, 0, 0) * Eigen::AngleAxisd(0.01 * i, Eigen::Vector3d::UnitY());
+      step(method, s, in, w);
+      for (int k = 0; k < s.strands(); ++k)
+        ASSERT_EQ(s.x[size_t(k) * size_t(s.masses_per_strand)], in.pose1 * s.root_head[size_t(k)]) << integrator_name(method);
+    }
+  }
+}
+
+TEST(Integrators, SameInputsGiveBitIdenticalStates) {
+  for (Integrator method : {Integrator::paper, Integrator::verlet, Integrator::implicit_euler, Integrator::xpbd,
+                            Integrator::ftl}) {
+    auto run = [&] {
+      HairState s = test::hanging_strands(8);
+      HairPhysics p;
+      StepInputs in;
+      in.physics = &p, in.dt = 1e-4;
+      StepScratch w;
+      for (int i = 0; i < 200; ++i) step(method, s, in, w);
+      return s.x;
+    };
+    EXPECT_EQ(run(), run()) << integrator_name(method);
+  }
+}
+
+TEST(Integrators, ImplicitEulerIsStableFarBeyondTheExplicitLimit) {
+  HairState s = test::hanging_strands(4);
+  HairPhysics p;
+  StepInputs in;
+  in.physics = &p, in.dt = 1.0 / 30;  // ~30x the explicit limit for these masses and springs
+  StepScratch w;
+  for (int i = 0; i < 90; ++i) step(Integrator::implicit_euler, s, in, w);
+  for (const auto& x : s.x) ASSERT_TRUE(x.allFinite());
+  std::printf("implicit Euler, dt = 1/30 s, 3 s hanging: stretch %.3f %%\n", 100 * max_stretch(s));
+  EXPECT_LT(max_stretch(s), 0.1);
+}
+
+TEST(Integrators, RigidTranslationStaysRigid) {
+  // Root and mass moving together at 1 m/s with no force: nothing may kick
+  // the mass (implicit Euler once counted the root's motion twice: 1.91 m/s).
+  for (Integrator method : {Integrator::paper, Integrator::verlet, Integrator::implicit_euler, Integrator::xpbd,
+                            Integrator::ftl}) {
+    HairState s = oscillator(1e-5, 0);
+    s.v[1] = Eigen::Vector3d(1, 0, 0);
+    HairPhysics p;
+    p.gravity_mps2 = 0, p.air_friction_n_s_per_m = 0, p.stiffness_n_per_m = 100;
+    StepInputs in;
+    in.physics = &p, in.dt = 1e-3;
+    StepScratch w;
+    for (int i = 1; i <= 100; ++i) {
+      in.pose0 = in.pose1;
+      in.pose1 = Eigen::Isometry3d(Eigen::Translation3d(1e-3 * i, 0, 0));
+      step(method, s, in, w);
+    }
+    EXPECT_NEAR(s.v[1].x(), 1.0, 1e-6) << integrator_name(method);
+    EXPECT_LT(max_stretch(s), 1e-6) << integrator_name(method);
+  }
+}

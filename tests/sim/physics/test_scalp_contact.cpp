@@ -1,0 +1,94 @@
+// Masses against a moving scalp (sim/physics/scalp_contact.h), on a flat
+// square scalp in the head frame's y = 0 plane facing +Y, where every answer
+// is known: where a path crosses it, which way is out, what the responses
+// leave.
+#include "sim/physics/scalp_contact.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+
+using namespace hairlod;
+
+namespace {
+
+TriMesh square() {
+  TriMesh m;
+  m.vertices = {{-1, 0, -1}, {-1, 0, 1}, {1, 0, 1}, {1, 0, -1}};
+  m.faces = {{0, 1, 2}, {0, 2, 3}};  // counter-clockwise seen from +Y: outward normal +Y
+  return m;
+}
+
+// The head moved 1 m along +X and turned 90 deg about +Z: the head's +Y is the world's -X.
+const Eigen::Isometry3d kPose = Eigen::Translation3d(1, 0, 0) * Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ());
+
+HairState two_masses(const Eigen::Vector3d& root, const Eigen::Vector3d& tip) {
+  HairState s;
+  s.masses_per_strand = 2;
+  s.rest_length_m = (tip - root).norm();
+  s.mass_kg = 1e-5;
+  s.x = {root, tip};
+  s.v.assign(2, Eigen::Vector3d::Zero());
+  s.root_head = {root};
+  s.normal_head = {Eigen::Vector3d::UnitY()};
+  return s;
+}
+
+}  // namespace
+
+TEST(ScalpContact, ASweptPathThroughTheScalpIsCaughtWhereItCrossesInTheWorldFrame) {
+  const ScalpContact scalp(square(), ScalpMethod::swept);
+  const ScalpContact::StepPoses poses(kPose, kPose);
+  // Head frame (0.2, 0.01, 0.3) -> (0.2, -0.01, 0.3): crosses y = 0 at (0.2, 0, 0.3).
+  const Eigen::Vector3d x0 = kPose * Eigen::Vector3d(0.2, 0.01, 0.3), x1 = kPose * Eigen::Vector3d(0.2, -0.01, 0.3);
+  Eigen::Vector3d surface, normal;
+  ASSERT_TRUE(scalp.reached(poses, x0, x1, surface, normal));
+  EXPECT_LT((surface - kPose * Eigen::Vector3d(0.2, 0, 0.3)).norm(), 1e-12);
+  EXPECT_LT((normal - Eigen::Vector3d(-1, 0, 0)).norm(), 1e-12);  // the head's +Y in the world
+  // A path that stays outside, or passes beside the square, is not.
+  EXPECT_FALSE(scalp.reached(poses, x0, kPose * Eigen::Vector3d(0.2, 0.001, 0.3), surface, normal));
+  EXPECT_FALSE(scalp.reached(poses, kPose * Eigen::Vector3d(1.5, 0.01, 0), kPose * Eigen::Vector3d(1.5, -0.01, 0),
+                             surface, normal));
+}
+
+TEST(ScalpContact, ADiscreteMethodSeesAMassInsideTheShellOnly) {
+  ShellParams shell;  // 2 mm behind the surface, 0.1 mm in front
+  for (ScalpMethod m : {ScalpMethod::paper_exhaustive, ScalpMethod::bvh}) {
+    const ScalpContact scalp(square(), m, shell);
+    const Eigen::Isometry3d head_from_world = kPose.inverse();
+    EXPECT_TRUE(scalp.touching(head_from_world, kPose * Eigen::Vector3d(0.1, -0.001, 0.1)));
+    EXPECT_FALSE(scalp.touching(head_from_world, kPose * Eigen::Vector3d(0.1, -0.005, 0.1)));  // through the shell
+    EXPECT_FALSE(scalp.touching(head_from_world, kPose * Eigen::Vector3d(0.1, 0.001, 0.1)));
+  }
+}
+
+TEST(ScalpContact, ProjectionPutsTheMassBackOutsideAndKeepsCoulombsBound) {
+  const ScalpContact scalp(square(), ScalpMethod::swept);
+  HairPhysics p;
+  p.coulomb_mu = 0.3;
+  // Identity pose: a tip that moved from 1 cm above the scalp to 1 cm below it.
+  HairState s = two_masses(Eigen::Vector3d(0, 0.05, 0), Eigen::Vector3d(0.2, -0.01, 0.3));
+  const std::vector<Eigen::Vector3d> x_prev = {s.x[0], Eigen::Vector3d(0.2, 0.01, 0.3)};
+  s.v[1] = Eigen::Vector3d(2, -1.2, 0);  // inward 1.2 m/s, sliding 2 m/s
+  const Eigen::Isometry3d I = Eigen::Isometry3d::Identity();
+  EXPECT_EQ(project_out_of_scalp(s, x_prev, p, scalp, I, I), 1);
+  EXPECT_NEAR(s.x[1].y(), kSkin_m, 1e-12);  // back on the surface plus the skin
+  EXPECT_NEAR(s.x[1].x(), 0.2, 1e-12);
+  EXPECT_NEAR(s.v[1].y(), 0, 1e-12);          // inward normal velocity removed
+  EXPECT_NEAR(s.v[1].x(), 2 - 0.3 * 1.2, 1e-12);  // tangential reduced by mu |dv_n|
+  EXPECT_EQ(s.x[0], Eigen::Vector3d(0, 0.05, 0));  // the root is not the response's
+}
+
+TEST(ScalpContact, ThePapersResponseZeroesTheVelocityAndAddsItsForces) {
+  const ScalpContact scalp(square(), ScalpMethod::bvh);
+  HairPhysics p;
+  p.scalp_friction_n_s_per_m = 1e-4, p.scalp_absorption_n_s_per_m = 2e-4, p.scalp_repulsion_n_s_per_m = 5e-4;
+  HairState s = two_masses(Eigen::Vector3d(0, 0.05, 0), Eigen::Vector3d(0.1, -0.001, 0.1));
+  s.v[1] = Eigen::Vector3d(0.5, -1, 0);
+  std::vector<Eigen::Vector3d> f(2, Eigen::Vector3d::Zero());
+  EXPECT_EQ(paper_scalp_response(s, p, scalp, Eigen::Isometry3d::Identity(), f), 1);
+  EXPECT_EQ(s.v[1], Eigen::Vector3d::Zero());
+  // (friction + absorption - repulsion) * v_before = -2e-4 * (0.5, -1, 0).
+  EXPECT_LT((f[1] - (-2e-4) * Eigen::Vector3d(0.5, -1, 0)).norm(), 1e-15);
+  EXPECT_EQ(f[0], Eigen::Vector3d::Zero());
+}

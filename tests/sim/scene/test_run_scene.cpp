@@ -1,0 +1,96 @@
+// A whole scene run on the synthetic head's package: a violent shake with
+// continuous scalp collision leaves no mass inside the head under the scalp
+// (the analytic head is the referee), and the same scene twice gives
+// bit-identical frames.
+#include "sim/scene/run_scene.h"
+
+#include <gtest/gtest.h>
+
+#include "scalp_tools/package.h"
+#include "support/test_paths.h"
+#include "synth/synthetic_head.h"
+
+using namespace hairlod;
+
+namespace {
+
+const std::filesystem::path& synthetic_package() {
+  static const std::filesystem::path dir = [] {
+    PreprocessRequest req;
+    req.import.path = test::synthetic_head_obj();
+    req.import.frame_source = FrameSource::axes;  // the analytic surface is the referee, in the head's own frame
+    req.roots.count = 5000;
+    const PreprocessResult r = preprocess(req);
+    const std::filesystem::path d = test::temp_dir("run_scene") / "package";
+    write_package(d, r, manifest_json(req, r));
+    return d;
+  }();
+  return dir;
+}
+
+Scene violent_shake() {
+  Scene sc;
+  sc.package = synthetic_package();
+  sc.hair.strands = 200;
+  sc.motion.preset = MotionPreset::shake;
+  sc.motion.amplitude_deg = 60, sc.motion.frequency_hz = 3;  // peak 11 rad/s: the crown moves at 1.2 m/s
+  sc.time.substeps = 2, sc.time.duration_s = 1.5;
+  sc.integrator = Integrator::ftl;
+  sc.forces.contact = ContactResponse::projection;
+  sc.collision.scalp = ScalpMethod::swept;
+  sc.collision.hair = HairCollision::uniform_grid;
+  return sc;
+}
+
+}  // namespace
+
+TEST(RunScene, ViolentShakeLeavesNoMassInsideTheHeadUnderTheScalp) {
+  ASSERT_TRUE(test::have(test::synthetic_head_obj()));
+  const RunResult r = run_scene(violent_shake(), nullptr);
+  const SyntheticHeadParams head;
+  const HeadLandmarks landmarks = synthetic_head_landmarks(head);
+  // The package is in the synthetic head's own frame (the referee's).
+  for (const auto& v : r.package.head.vertices) ASSERT_LT(std::abs(synthetic_head_radial_gap(head, v)), 1e-6);
+  long long checked = 0, inside = 0;
+  double deepest = 0;
+  for (const RunFrame& f : r.kept)
+    for (size_t i = 0; i < f.positions.size(); ++i) {
+      if (i % size_t(r.masses_per_strand) == 0) continue;  // roots sit on the scalp
+      const Eigen::Vector3d p = f.pose.inverse() * f.positions[i].cast<double>();
+      const Eigen::Vector3d on_surface = synthetic_head_radius(head, p.normalized()) * p.normalized();
+      if (!synthetic_head_in_scalp(head, landmarks, on_surface)) continue;
+      ++checked;
+      // Inside by more than the mesh's chord sag (3.5 mm edges on a 10 cm head: < 0.02 mm) and float rounding.
+      const double gap = synthetic_head_radial_gap(head, p);
+      if (gap < -1e-4) ++inside;
+      deepest = std::min(deepest, gap);
+    }
+  std::printf("%d frames, %lld masses over the scalp checked, %lld inside (deepest %.3f mm)\n", int(r.kept.size()),
+              checked, inside, deepest * 1e3);
+  EXPECT_GT(checked, 100000);
+  EXPECT_EQ(inside, 0);
+  EXPECT_TRUE(r.finite);
+}
+
+TEST(RunScene, SameSceneGivesBitIdenticalFramesOnAnyNumberOfThreads) {
+  ASSERT_TRUE(test::have(test::synthetic_head_obj()));
+  Scene sc = violent_shake();
+  sc.time.duration_s = 0.3;
+  sc.threads = 1;
+  const RunResult a = run_scene(sc, nullptr), b = run_scene(sc, nullptr);
+  sc.threads = 2;
+  const RunResult two = run_scene(sc, nullptr);
+  sc.threads = 5;  // more threads than this machine's cores
+  const RunResult five = run_scene(sc, nullptr);
+  for (const RunResult* r : {&b, &two, &five}) {
+    ASSERT_EQ(a.kept.size(), r->kept.size());
+    long long contacts = 0;
+    for (size_t k = 0; k < a.kept.size(); ++k) {
+      EXPECT_EQ(a.kept[k].positions, r->kept[k].positions) << "frame " << k;
+      EXPECT_EQ(a.kept[k].scalp_contacts, r->kept[k].scalp_contacts) << "frame " << k;
+      EXPECT_EQ(a.kept[k].hair_pairs, r->kept[k].hair_pairs) << "frame " << k;
+      contacts += a.kept[k].scalp_contacts;
+    }
+    EXPECT_GT(contacts, 0) << "the scene must touch the head";
+  }
+}
