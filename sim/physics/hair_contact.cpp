@@ -3,11 +3,16 @@
 namespace hairlod {
 namespace {
 
+// Once per collided mass, however many pairs it is in (applied per pair, a
+// mass in k pairs got the factor to the power k, its sign flipping with k
+// when repulsion dominates).
 void paper_response(HairState& s, const HairPhysics& p, const std::vector<ClosePair>& pairs, double dt) {
   const double c = paper_response_coefficient(p);
-  for (const ClosePair& pr : pairs)
-    for (int i : {pr.i, pr.j})
-      if (!s.is_root(size_t(i))) s.v[size_t(i)] *= c * dt / s.mass_kg;  // zeroed, then the force for one step
+  thread_local std::vector<char> collided;
+  collided.assign(s.x.size(), 0);
+  for (const ClosePair& pr : pairs) collided[size_t(pr.i)] = collided[size_t(pr.j)] = 1;
+  for (size_t i = 0; i < s.x.size(); ++i)
+    if (collided[i] && !s.is_root(i)) s.v[i] *= c * dt / s.mass_kg;  // zeroed, then the force for one step
 }
 
 void push_apart(HairState& s, const std::vector<ClosePair>& pairs, double tolerance_m, const StepInputs& in) {

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 using namespace hairlod;
 
 namespace {
@@ -57,4 +59,35 @@ TEST(HairContact, ProjectionPushesAPairApartToTheToleranceAndStopsItsClosingSpee
   EXPECT_NEAR(s.v[2].y(), 0.5, 1e-12);
   // Nothing else moved.
   for (int i : {0, 1, 3, 4}) EXPECT_EQ(s.x[size_t(i)], before.x[size_t(i)]) << i;
+}
+
+// The paper's response acts once on a collided mass, however many pairs it
+// is in: a mass close to two others gets v_before * c dt / m, not its square.
+TEST(HairContact, ThePapersResponseActsOncePerMassNotOncePerPair) {
+  HairPhysics p;
+  p.scalp_friction_n_s_per_m = 0, p.scalp_absorption_n_s_per_m = 0, p.scalp_repulsion_n_s_per_m = 1e-5;
+  StepInputs in;
+  in.physics = &p;
+  in.response = ContactResponse::paper;
+  in.dt = 1.0 / 60;
+  // Three strands whose tips meet within 2 mm of each other: every tip is in two pairs.
+  HairState s;
+  s.masses_per_strand = 2;
+  s.rest_length_m = 0.05;
+  s.mass_kg = 1e-5;
+  const Eigen::Vector3d tip(0, -0.05, 0);
+  for (int k = 0; k < 3; ++k) {
+    const double a = 2.0943951 * k;
+    const Eigen::Vector3d offset(0.0005 * std::cos(a), 0, 0.0005 * std::sin(a));
+    const Eigen::Vector3d root = tip + offset + Eigen::Vector3d(0.03 * std::cos(a), 0.04, 0.03 * std::sin(a));
+    s.x.push_back(root), s.x.push_back(tip + offset);
+    s.root_head.push_back(root), s.normal_head.push_back(Eigen::Vector3d::UnitY());
+  }
+  s.v.assign(6, Eigen::Vector3d(0, -1, 0));
+  ASSERT_EQ(resolve_hair_contacts(s, in, BroadPhase::exhaustive, 0.002), 3);
+  const double factor = paper_response_coefficient(p) * in.dt / s.mass_kg;  // -1/60
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_NEAR(s.v[size_t(2 * k + 1)].y(), -factor, 1e-12) << "tip " << k;  // pushed back up at 1/60 m/s
+    EXPECT_EQ(s.v[size_t(2 * k)], Eigen::Vector3d(0, -1, 0)) << "root " << k;
+  }
 }
