@@ -37,6 +37,7 @@ add_executable(hairlod_tests
   sim/lod/test_hair_surface.cpp
   sim/lod/test_lod_geometry.cpp
   sim/lod/test_lod_select.cpp
+  sim/scene/test_grow_skeletons.cpp
   sim/scene/test_head_motion.cpp
   sim/scene/test_run_scene.cpp
   sim/scene/test_scene.cpp

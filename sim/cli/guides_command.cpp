@@ -10,6 +10,7 @@
 #include "core/stopwatch.h"
 #include "core/error.h"
 #include "core/machine.h"
+#include "core/seeded_rng.h"
 #include "io/atomic_write.h"
 #include "render/offscreen_gl.h"
 #include "render/render_scene.h"
@@ -45,7 +46,7 @@ void run_guides(const GuidesOptions& o) {
   // Render roots: a seeded choice of the package's roots (all of them when as many are asked).
   std::vector<int> order(roots.size());
   std::iota(order.begin(), order.end(), 0);
-  std::mt19937 rng(uint32_t(scene.hair.seed) + 1);
+  std::mt19937 rng = seeded_rng(scene.hair.seed + 1);
   std::shuffle(order.begin(), order.end(), rng);
   order.resize(size_t(o.render_strands));
   std::vector<Eigen::Vector3f> render_roots, guide_roots;

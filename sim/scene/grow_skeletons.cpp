@@ -6,6 +6,7 @@
 #include <random>
 
 #include "core/error.h"
+#include "core/seeded_rng.h"
 
 namespace hairlod {
 
@@ -69,7 +70,7 @@ HairState grow_skeletons(const PackageRoots& roots, const GrowParams& p) {
                 std::to_string(roots.size()) + " roots");
   std::vector<int> order(roots.size());
   std::iota(order.begin(), order.end(), 0);
-  std::mt19937 rng(p.seed);
+  std::mt19937 rng = seeded_rng(p.seed);
   std::shuffle(order.begin(), order.end(), rng);
   order.resize(size_t(p.strands));
   std::sort(order.begin(), order.end());  // scalp order: neighbouring strands stay neighbours in memory

@@ -20,7 +20,7 @@ struct GrowParams {
   int masses = 80;
   double length_m = 0.25;
   double strand_mass_kg = 0.001;
-  uint32_t seed = 1;
+  uint64_t seed = 1;
   // Clusters (the paper): three skeletons per root, placed left, right and
   // behind around the root (cluster_offset_m along the scalp), strand after
   // strand; 1 for plain strands.

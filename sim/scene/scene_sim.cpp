@@ -55,7 +55,7 @@ SceneSim::SceneSim(const Scene& sc, const Eigen::Isometry3d& start) : scene_(sc)
   t0 = Clock::now();
   GrowParams g;
   g.strands = sc.hair.strands, g.masses = sc.hair.masses, g.length_m = sc.hair.length_m;
-  g.strand_mass_kg = sc.hair.strand_mass_kg, g.seed = uint32_t(sc.hair.seed);
+  g.strand_mass_kg = sc.hair.strand_mass_kg, g.seed = sc.hair.seed;
   g.skeletons_per_root = skeletons_per_segment();
   g.drape_centre = drape_centre(package_.scalp);
   s_ = grow_skeletons(package_.roots, g);
