@@ -430,6 +430,13 @@ Scene parse_scene(const json& j, const std::filesystem::path& base_dir, const st
   collision.read("hair_tolerance_m", scene.collision.hair_tolerance_m, kPositive);
   collision.read("shell_thickness_m", scene.collision.shell_thickness_m, kPositive);
   read_outputs(top, scene.outputs);
+  // A render frame past the run's end would be skipped without a word.
+  const int frames = scene_frames(scene);
+  for (size_t i = 0; i < scene.outputs.render_frames.size(); ++i)
+    if (scene.outputs.render_frames[i] > frames)
+      top.error("\"outputs.render_frames[" + std::to_string(i) + "]\" = " +
+                std::to_string(scene.outputs.render_frames[i]) + " is past the run's last frame, " +
+                std::to_string(frames) + " (time.duration_s / time.frame_s)");
   read_render(top, scene.render);
   top.read("threads", scene.threads, IntRange{0, 1024});
   return scene;

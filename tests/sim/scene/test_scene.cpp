@@ -143,7 +143,7 @@ TEST(Scene, RandomScenesRoundTrip) {
       s.motion = MotionSpec{};
       s.motion.keyframes = {{unit(rng), {unit(rng), -unit(rng), 400 * unit(rng)}, {unit(rng), 0, 0}}};
     }
-    s.time.frame_s = 1e-4 + 0.9 * unit(rng);
+    s.time.frame_s = 1e-4 + 0.27 * unit(rng);  // 12.5 s: render frame 45 stays within the run
     s.integrator = pick(kAllIntegrators);
     s.forces.contact = pick(kAllContactModels);
     s.forces.coulomb_mu = unit(rng);
@@ -240,6 +240,15 @@ TEST(Scene, OutOfRangeValuesGiveTheRange) {
     scene["package"] = "p";
     EXPECT_EQ(error_of(scene), "scene.json: " + c.message) << scene.dump();
   }
+}
+
+TEST(Scene, ARenderFramePastTheRunsEndIsAnError) {
+  // 3 s at 1/30 s: frames 0..90.
+  const json time = {{"frame_s", 1.0 / 30}, {"duration_s", 3.0}};
+  EXPECT_EQ(error_of({{"package", "p"}, {"time", time}, {"outputs", {{"render_frames", {0, 90}}}}}), "");
+  EXPECT_EQ(error_of({{"package", "p"}, {"time", time}, {"outputs", {{"render_frames", {0, 91}}}}}),
+            "scene.json: \"outputs.render_frames[1]\" = 91 is past the run's last frame, 90 "
+            "(time.duration_s / time.frame_s)");
 }
 
 TEST(Scene, KeyframesMustBeSortedNonEmptyAndAlone) {
