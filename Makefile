@@ -12,7 +12,8 @@ DEBIAN_PACKAGES := \
   assimp-testmodels
 
 PRESET ?= release
-BUILD_DIR := build
+# Each preset's own folder, as CMakePresets.json names it: build/, build-dev/, build-asan/.
+BUILD_DIR := $(if $(filter release,$(PRESET)),build,build-$(PRESET))
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 DEMO_OUT := results/demo

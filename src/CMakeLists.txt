@@ -11,6 +11,10 @@ add_library(hairlod_collision STATIC
 )
 target_include_directories(hairlod_collision PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hairlod_collision PUBLIC Eigen3::Eigen PRIVATE OpenMP::OpenMP_CXX hairlod_warnings)
+# segment_triangle.h's exactness needs fl(xy - zw) = -fl(zw - xy): no
+# contraction into FMA, for every source that includes its headers (GCC
+# contracts by default where the target has FMA: -march=native, ARM).
+target_compile_options(hairlod_collision PUBLIC -ffp-contract=off)
 
 # hairlod_core: geometry types, import, I/O. No CGAL here (it lives in
 # scalp_tools/ and reference/).

@@ -65,6 +65,18 @@ add_executable(hairlod_physics_tests
 )
 target_link_libraries(hairlod_physics_tests PRIVATE hairlod_physics GTest::gtest_main hairlod_warnings)
 gtest_discover_tests(hairlod_physics_tests DISCOVERY_TIMEOUT 60)
+# The collision headers' exactness in a -march=native build (FMA where the
+# CPU has it), with the -ffp-contract=off that hairlod_collision pins.
+add_executable(hairlod_native_tests src/collision/test_shared_edge_native.cpp)
+target_compile_options(hairlod_native_tests PRIVATE -march=native)
+target_link_libraries(hairlod_native_tests PRIVATE hairlod_collision GTest::gtest_main hairlod_warnings)
+gtest_discover_tests(hairlod_native_tests DISCOVERY_TIMEOUT 60)
+
+# `make PRESET=asan test` builds and tests in the preset's own folder (it
+# built build-asan/ and tested build/).
+add_test(NAME make.presets_build_and_test_in_their_own_folder
+         COMMAND sh -c "cd '${PROJECT_SOURCE_DIR}' && for p in asan dev; do make -n test PRESET=$p > /dev/null 2>&1 || exit 1; make -n test PRESET=$p | grep -q \"cmake --build build-$p \" && make -n test PRESET=$p | grep -q \"cd build-$p && ctest\" || exit 1; done")
+
 add_test(NAME physics.links_no_gl_glfw_openmesh_assimp
          COMMAND sh -c "! ldd \"$<TARGET_FILE:hairlod_physics_tests>\" | grep -Ei 'libGL|libEGL|glfw|OpenMesh|assimp'")
 
