@@ -12,15 +12,7 @@ namespace {
 
 // One strand of three masses along +X, spacing given, at rest length L = 0.01.
 HairState chain(double d1, double d2) {
-  HairState s;
-  s.masses_per_strand = 3;
-  s.rest_length_m = 0.01;
-  s.mass_kg = 2e-5;
-  s.x = {Eigen::Vector3d::Zero(), Eigen::Vector3d(d1, 0, 0), Eigen::Vector3d(d1 + d2, 0, 0)};
-  s.v.assign(3, Eigen::Vector3d::Zero());
-  s.root_head = {Eigen::Vector3d::Zero()};
-  s.normal_head = {Eigen::Vector3d::UnitY()};
-  return s;
+  return test::one_strand({Eigen::Vector3d::Zero(), Eigen::Vector3d(d1, 0, 0), Eigen::Vector3d(d1 + d2, 0, 0)}, 0.01, 2e-5);
 }
 
 Eigen::Vector3d sum(const Forces& f) {

@@ -18,15 +18,7 @@ namespace {
 // One free mass on a spring to a pinned root: the oscillator whose explicit
 // stability limit is dt = 2 / omega = 2 sqrt(m / k).
 HairState oscillator(double mass, double stretch) {
-  HairState s;
-  s.masses_per_strand = 2;
-  s.rest_length_m = 0.01;
-  s.mass_kg = mass;
-  s.x = {Eigen::Vector3d::Zero(), Eigen::Vector3d(0, -(0.01 + stretch), 0)};
-  s.v = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
-  s.root_head = {Eigen::Vector3d::Zero()};
-  s.normal_head = {Eigen::Vector3d::UnitY()};
-  return s;
+  return test::one_strand({Eigen::Vector3d::Zero(), Eigen::Vector3d(0, -(0.01 + stretch), 0)}, 0.01, mass);
 }
 
 // Largest energy over `steps` steps of the paper's integrator, relative to the start.

@@ -8,6 +8,8 @@
 
 #include <Eigen/Geometry>
 
+#include "strands.h"
+
 using namespace hairlod;
 
 namespace {
@@ -23,15 +25,7 @@ TriMesh square() {
 const Eigen::Isometry3d kPose = Eigen::Translation3d(1, 0, 0) * Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ());
 
 HairState two_masses(const Eigen::Vector3d& root, const Eigen::Vector3d& tip) {
-  HairState s;
-  s.masses_per_strand = 2;
-  s.rest_length_m = (tip - root).norm();
-  s.mass_kg = 1e-5;
-  s.x = {root, tip};
-  s.v.assign(2, Eigen::Vector3d::Zero());
-  s.root_head = {root};
-  s.normal_head = {Eigen::Vector3d::UnitY()};
-  return s;
+  return test::one_strand({root, tip}, (tip - root).norm(), 1e-5);
 }
 
 }  // namespace
