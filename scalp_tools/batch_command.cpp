@@ -11,6 +11,7 @@
 #include "core/error.h"
 #include "core/sha256.h"
 #include "core/stopwatch.h"
+#include "gl/package_format.h"
 #include "io/atomic_write.h"
 #include "scalp_tools/contact_sheet.h"
 #include "scalp_tools/preprocess_options.h"
@@ -113,7 +114,7 @@ std::string csv(const std::vector<Row>& rows) {
 
 // The finished package of an earlier run with the same source and options, if any.
 std::optional<nlohmann::json> done_earlier(const fs::path& package, const std::string& key) {
-  std::ifstream in(package / "manifest.json");
+  std::ifstream in(package / package_format::kManifestFile);
   if (!in) return std::nullopt;
   try {
     nlohmann::json m = nlohmann::json::parse(in);

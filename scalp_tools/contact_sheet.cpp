@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "gl/package_format.h"
 #include "gl/read_glb.h"
 #include "io/write_png.h"
 #include "render/bitmap_text.h"
@@ -49,7 +50,7 @@ void write_contact_sheet(const std::vector<SheetEntry>& entries, const std::file
       fill(sheet, x0 + 2, y0 + 2, head_w - 4, p.cell - 4, grey);
       draw_text(sheet, x0 + 8, y0 + p.cell / 2, "FAILED", 2, red);
     } else {
-      const std::vector<GlPrimitive> prims = read_glb(e.package / "head.glb");
+      const std::vector<GlPrimitive> prims = read_glb(e.package / package_format::kGlbFile);
       int k = 0;
       for (const char* view : {"front", "side"}) {
         RenderRequest r;

@@ -8,6 +8,7 @@
 #include "core/sha256.h"
 #include "core/version.h"
 #include "geometry/mesh_topology.h"
+#include "gl/package_format.h"
 #include "gl/write_gl_raw.h"
 #include "gl/write_glb.h"
 #include "io/atomic_write.h"
@@ -31,8 +32,12 @@ nlohmann::json ear_json(const Ear& e) {
 }
 
 GlPrimitive roots_primitive(const RootSet& roots) {
-  PrimitiveBuilder b("roots", GlMode::points);
-  b.attribute("POSITION", 3).attribute("NORMAL", 3).attribute("TANGENT", 4).attribute("_FACE", 1).attribute("_BARYCENTRIC", 3);
+  PrimitiveBuilder b(package_format::kRoots, GlMode::points);
+  b.attribute(package_format::kPosition, 3)
+      .attribute(package_format::kNormal, 3)
+      .attribute(package_format::kTangent, 4)
+      .attribute(package_format::kFace, 1)
+      .attribute(package_format::kBarycentric, 3);
   for (size_t i = 0; i < roots.size(); ++i) {
     const auto &p = roots.position[i], &n = roots.normal[i], &t = roots.tangent[i], &w = roots.barycentric[i];
     b.vertex({float(p.x()), float(p.y()), float(p.z()), float(n.x()), float(n.y()), float(n.z()), float(t.x()),
@@ -143,14 +148,14 @@ void write_package(const std::filesystem::path& dir, const PreprocessResult& r, 
   fs::remove_all(staging, ec);
   try {
     // The skin only: helper pieces (eyes, a hair-proxy shell, cubes) are no collider.
-    GlPrimitive head = triangle_mesh_primitive("head", submesh(r.imported.mesh, r.imported.skin.skin_faces));
-    GlPrimitive scalp = triangle_mesh_primitive("scalp", r.remeshed.mesh);
+    GlPrimitive head = triangle_mesh_primitive(package_format::kHead, submesh(r.imported.mesh, r.imported.skin.skin_faces));
+    GlPrimitive scalp = triangle_mesh_primitive(package_format::kScalp, r.remeshed.mesh);
     scalp.colour[0] = 0.35f, scalp.colour[1] = 0.22f, scalp.colour[2] = 0.12f;
     head.colour[0] = 0.85f, head.colour[1] = 0.68f, head.colour[2] = 0.58f;
     const std::vector<GlPrimitive> prims = {head, scalp, roots_primitive(r.roots)};
-    if (formats.glb) write_glb(staging / "head.glb", prims);
-    if (formats.gl_raw) write_gl_raw(staging / "head.bin", staging / "head_layout.json", prims);
-    write_file_atomically(staging / "manifest.json", manifest.dump(2) + "\n");
+    if (formats.glb) write_glb(staging / package_format::kGlbFile, prims);
+    if (formats.gl_raw) write_gl_raw(staging / package_format::kRawFile, staging / package_format::kRawLayoutFile, prims);
+    write_file_atomically(staging / package_format::kManifestFile, manifest.dump(2) + "\n");
   } catch (...) {
     fs::remove_all(staging, ec);
     throw;

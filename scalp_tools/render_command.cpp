@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "core/error.h"
+#include "gl/package_format.h"
 #include "gl/read_glb.h"
 #include "render/offscreen_gl.h"
 #include "render/render_scene.h"
@@ -48,7 +49,7 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--frames", o->frames, "Frames of an orbit")->check(CLI::Range(2, 720))->capture_default_str();
   cmd->callback([o] {
     std::filesystem::path glb(o->input);
-    if (std::filesystem::is_directory(glb)) glb /= "head.glb";
+    if (std::filesystem::is_directory(glb)) glb /= package_format::kGlbFile;
     RenderRequest req;
     parse_size(o->size, req.width, req.height);
     if (req.width < 16 || req.height < 16 || req.width > 16384 || req.height > 16384)

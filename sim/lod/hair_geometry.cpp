@@ -1,6 +1,7 @@
 #include "sim/lod/hair_geometry.h"
 
 #include "gl/hair_textures.h"
+#include "gl/package_format.h"
 
 namespace hairlod {
 namespace {
@@ -24,8 +25,8 @@ TriMesh posed(TriMesh m, const Eigen::Isometry3d& pose) {
 }  // namespace
 
 std::vector<GlPrimitive> posed_head_primitives(const Package& package, const Eigen::Isometry3d& pose) {
-  return {triangle_mesh_primitive("head", posed(package.head, pose)),
-          triangle_mesh_primitive("scalp", posed(package.scalp, pose))};
+  return {triangle_mesh_primitive(package_format::kHead, posed(package.head, pose)),
+          triangle_mesh_primitive(package_format::kScalp, posed(package.scalp, pose))};
 }
 
 void write_strand_lines(const std::vector<Eigen::Vector3f>& x, int n, GlPrimitive& p) {

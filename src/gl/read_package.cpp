@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/error.h"
+#include "gl/package_format.h"
 #include "gl/read_glb.h"
 
 namespace hairlod {
@@ -33,15 +34,16 @@ TriMesh triangle_mesh(const GlPrimitive& p, const std::filesystem::path& glb) {
 }  // namespace
 
 Package read_package(const std::filesystem::path& dir) {
-  const std::filesystem::path glb = dir / "head.glb";
+  const std::filesystem::path glb = dir / package_format::kGlbFile;
   if (!std::filesystem::exists(glb)) fail(dir, "not a package: no head.glb (make one with scalp_tools preprocess)");
   Package pkg;
   bool head = false, scalp = false, roots = false;
   for (const GlPrimitive& p : read_glb(glb)) {
-    if (p.name == "head") pkg.head = triangle_mesh(p, glb), head = true;
-    if (p.name == "scalp") pkg.scalp = triangle_mesh(p, glb), scalp = true;
-    if (p.name == "roots") {
-      const GlAttribute *pos = attribute(p, "POSITION"), *normal = attribute(p, "NORMAL"), *face = attribute(p, "_FACE");
+    if (p.name == package_format::kHead) pkg.head = triangle_mesh(p, glb), head = true;
+    if (p.name == package_format::kScalp) pkg.scalp = triangle_mesh(p, glb), scalp = true;
+    if (p.name == package_format::kRoots) {
+      const GlAttribute *pos = attribute(p, package_format::kPosition), *normal = attribute(p, package_format::kNormal),
+                      *face = attribute(p, package_format::kFace);
       if (!pos || !normal || !face || p.mode != GlMode::points) fail(glb, "the roots primitive lacks POSITION, NORMAL or _FACE");
       for (size_t v = 0; v < p.vertex_count(); ++v) {
         pkg.roots.position.push_back(vec3(p, *pos, v));

@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "core/error.h"
+#include "gl/package_format.h"
 #include "render/scene_renderer.h"
 
 namespace hairlod {
@@ -22,7 +23,7 @@ void framing(const std::vector<const GlPrimitive*>& prims, Eigen::Vector3f& cent
   };
   Eigen::AlignedBox3f box;
   for (const GlPrimitive* p : prims)
-    if (p->name == "scalp") box_of(*p, box);
+    if (p->name == package_format::kScalp) box_of(*p, box);
   if (box.isEmpty()) {
     for (const GlPrimitive* p : prims)
       if (p->mode == GlMode::triangles) box_of(*p, box);

@@ -10,6 +10,7 @@
 #include <numbers>
 
 #include "core/error.h"
+#include "gl/package_format.h"
 
 namespace hairlod {
 namespace {
@@ -243,7 +244,7 @@ void SceneRenderer::draw(const std::vector<const GlPrimitive*>& prims, const Cam
       glActiveTexture(GL_TEXTURE0);
       glEnable(GL_SAMPLE_ALPHA_TO_COVERAGE);
     }
-    if (p.name == "scalp") {  // coincident with the head: drawn in front of it
+    if (p.name == package_format::kScalp) {  // coincident with the head: drawn in front of it
       glEnable(GL_POLYGON_OFFSET_FILL);
       glPolygonOffset(-1.f, -4.f);
     }
