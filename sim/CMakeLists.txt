@@ -8,6 +8,7 @@
 set(HAIRLOD_SIM_INCLUDES ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
 
 add_library(hairlod_physics STATIC
+  physics/block_band.cpp
   physics/forces.cpp
   physics/hair_contact.cpp
   physics/integrators.cpp

@@ -58,6 +58,7 @@ gtest_discover_tests(hairlod_tests DISCOVERY_TIMEOUT 60)
 # (Eigen, src/collision, OpenMP) and GoogleTest, so it builds and runs where
 # GL, GLFW and OpenMesh are not installed; the test after it checks that.
 add_executable(hairlod_physics_tests
+  sim/physics/test_block_band.cpp
   sim/physics/test_forces.cpp
   sim/physics/test_hair_contact.cpp
   sim/physics/test_integrators.cpp

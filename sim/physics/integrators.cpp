@@ -1,7 +1,7 @@
 #include "sim/physics/integrators.h"
 
-#include <Eigen/Sparse>
-
+#include "core/error.h"
+#include "sim/physics/block_band.h"
 #include "sim/physics/forces.h"
 
 namespace hairlod {
@@ -84,55 +84,53 @@ Eigen::Matrix3d spring_block(const Vec3& d, double k, double rest) {
   return k * uu + transverse * (Eigen::Matrix3d::Identity() - uu);
 }
 
+// A spring between masses i and j (strand-local indices, 0 the root, which is
+// not a dof): A += dt^2 K + dt c uu on its four blocks, b += dt^2 K (v_i - v_j)
+// on mass j's rows and the opposite on mass i's.
+void add_spring_to_system(const HairState& s, size_t base, int i, int j, double k, double c, double rest, double dt,
+                          BlockBand& A, Eigen::VectorXd& b) {
+  const Vec3 d = s.x[base + size_t(j)] - s.x[base + size_t(i)];
+  if (d.norm() == 0) return;
+  const Eigen::Matrix3d K = spring_block(d, k, rest);
+  const Vec3 u = d.normalized();
+  const Eigen::Matrix3d J = dt * dt * K + dt * c * u * u.transpose();
+  const Vec3 kv = K * (s.v[base + size_t(j)] - s.v[base + size_t(i)]);
+  b.segment<3>(3 * (j - 1)) -= dt * dt * kv;
+  A.add(j - 1, j - 1, J);
+  if (i == 0) return;
+  b.segment<3>(3 * (i - 1)) += dt * dt * kv;
+  A.add(i - 1, i - 1, J);
+  A.add(j - 1, i - 1, -J);
+}
+
 StepStats implicit_euler_step(HairState& s, const StepInputs& in, StepScratch& w) {
   StepStats st;
   const HairPhysics& p = *in.physics;
   const int n = s.masses_per_strand, dofs = 3 * (n - 1);
-  const double dt = in.dt, k = p.stiffness_n_per_m, c = p.spring_damping_n_s_per_m;
+  const double dt = in.dt;
   w.x_prev = s.x;
   // Forces at the start of the step; the roots' motion enters through the
   // dt^2 K v term with their new velocities (pinning first counted it twice).
   total_forces(s, p, w.f);
   st.scalp_contacts = paper_contact(s, in, w.f);
   pin_roots(s, in);
-  std::vector<Eigen::Triplet<double>> t;
-  Eigen::SparseMatrix<double> A(dofs, dofs);
+  BlockBand A;
   Eigen::VectorXd b(dofs);
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
   for (int strand = 0; strand < s.strands(); ++strand) {
     const size_t base = size_t(strand) * n;
-    t.clear();
+    A.reset(n - 1);
+    const Eigen::Matrix3d diagonal = (s.mass_kg + dt * p.air_friction_n_s_per_m) * Eigen::Matrix3d::Identity();
     for (int m = 1; m < n; ++m) {
       b.segment<3>(3 * (m - 1)) = dt * w.f[base + m];  // air friction's -c v is in f, its -c dv on the diagonal
-      for (int r = 0; r < 3; ++r) t.emplace_back(3 * (m - 1) + r, 3 * (m - 1) + r, s.mass_kg + dt * p.air_friction_n_s_per_m);
+      A.add(m - 1, m - 1, diagonal);
     }
-    // Each segment (m - 1, m): A += (dt^2 K_e + dt c uu) on the four blocks; b += dt^2 K v.
+    for (int m = 1; m < n; ++m)
+      add_spring_to_system(s, base, m - 1, m, p.stiffness_n_per_m, p.spring_damping_n_s_per_m, s.rest_length_m, dt, A, b);
+    if (p.bending_n_per_m != 0)
+      for (int m = 2; m < n; ++m) add_spring_to_system(s, base, m - 2, m, p.bending_n_per_m, 0, 2 * s.rest_length_m, dt, A, b);
+    if (!A.solve(b)) throw Error("implicit Euler: the step's matrix is not positive definite");
     for (int m = 1; m < n; ++m) {
-      const size_t i = base + m - 1, j = base + m;
-      const Vec3 d = s.x[j] - s.x[i];
-      if (d.norm() == 0) continue;
-      const Vec3 u = d.normalized();
-      const Eigen::Matrix3d J = dt * dt * spring_block(d, k, s.rest_length_m) + dt * c * u * u.transpose();
-      const Vec3 kv = spring_block(d, k, s.rest_length_m) * (s.v[j] - s.v[i]);
-      // Rows of mass j (index m) and mass i (index m - 1; the root is not a dof).
-      b.segment<3>(3 * (m - 1)) -= dt * dt * kv;
-      if (m > 1) b.segment<3>(3 * (m - 2)) += dt * dt * kv;
-      for (int r = 0; r < 3; ++r)
-        for (int q = 0; q < 3; ++q) {
-          t.emplace_back(3 * (m - 1) + r, 3 * (m - 1) + q, J(r, q));
-          if (m > 1) {
-            t.emplace_back(3 * (m - 2) + r, 3 * (m - 2) + q, J(r, q));
-            t.emplace_back(3 * (m - 1) + r, 3 * (m - 2) + q, -J(r, q));
-            t.emplace_back(3 * (m - 2) + r, 3 * (m - 1) + q, -J(r, q));
-          }
-        }
-    }
-    A.setFromTriplets(t.begin(), t.end());
-    if (strand == 0) solver.analyzePattern(A);
-    solver.factorize(A);
-    const Eigen::VectorXd dv = solver.solve(b);
-    for (int m = 1; m < n; ++m) {
-      s.v[base + m] += dv.segment<3>(3 * (m - 1));
+      s.v[base + m] += b.segment<3>(3 * (m - 1));
       s.x[base + m] += dt * s.v[base + m];
     }
   }

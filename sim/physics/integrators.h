@@ -8,9 +8,10 @@
 //   verlet          velocity Verlet: x += v dt + a dt^2 / 2, v += (a + a') dt / 2
 //   implicit_euler  linearly implicit (backward) Euler, one Newton step per
 //                   strand: (M - dt C - dt^2 K) dv = dt (f + dt K v), K the
-//                   springs' stiffness matrix with the transverse part
-//                   dropped for compressed springs (Choi and Ko 2002), a
-//                   block-tridiagonal (banded) solve per strand
+//                   springs' and bending springs' stiffness matrix with
+//                   the transverse part dropped for compressed springs (Choi
+//                   and Ko 2002), a block-banded Cholesky solve per strand
+//                   (block_band.h)
 //   xpbd            extended position-based dynamics (Macklin et al. 2016):
 //                   predict, project each segment's distance constraint with
 //                   compliance 1 / k (xpbd_iterations Gauss-Seidel sweeps),
@@ -46,7 +47,7 @@ struct StepStats {
 };
 
 // Reused buffers (no allocation per step once sized; implicit Euler still
-// builds its sparse matrices each step).
+// allocates its band matrix each step).
 struct StepScratch {
   std::vector<Eigen::Vector3d> f, x_prev, a_prev, v_now, predicted;
   std::vector<double> lambda;  // xpbd: per segment

@@ -151,3 +151,44 @@ TEST(Integrators, RigidTranslationStaysRigid) {
     EXPECT_LT(max_stretch(s), 1e-6) << integrator_name(method);
   }
 }
+
+TEST(Integrators, ImplicitEulerStepsStiffBendingThatAnExplicitStepCannot) {
+  // A strand held out horizontally, bending springs as stiff as its
+  // segments: their explicit limit 2 sqrt(m / k_b) is 0.3 ms; implicit Euler
+  // steps them at 1/30 s only with bending in its matrix (left out, as it
+  // was, the strand blew up).
+  std::vector<Eigen::Vector3d> x;
+  for (int k = 0; k < 20; ++k) x.push_back(Eigen::Vector3d(0.005 * k, 0, 0));
+  HairState s = test::one_strand(x, 0.005, 1e-5);
+  HairPhysics p;
+  p.bending_n_per_m = 500;
+  StepInputs in;
+  in.physics = &p, in.dt = 1.0 / 30;
+  StepScratch w;
+  for (int i = 0; i < 90; ++i) step(Integrator::implicit_euler, s, in, w);
+  for (const auto& v : s.x) ASSERT_TRUE(v.allFinite());
+  double worst = 0;  // the bending springs' own stretch
+  for (size_t i = 0; i + 2 < s.x.size(); ++i)
+    worst = std::max(worst, std::abs((s.x[i + 2] - s.x[i]).norm() / (2 * s.rest_length_m) - 1));
+  std::printf("implicit Euler, bending 500 N/m, dt = 1/30 s, 3 s: stretch %.3f %%, bending springs within %.3f %%\n",
+              100 * max_stretch(s), 100 * worst);
+  EXPECT_LT(max_stretch(s), 0.1);
+  EXPECT_LT(worst, 0.1);
+}
+
+TEST(Integrators, ImplicitEulerSolvesEachStrandOnItsOwnWhateverTheOthersLookLike) {
+  // Strand 0 has a zero-length segment (its spring drops out of the matrix);
+  // strand 1 must step as it does alone.
+  HairState both = test::hanging_strands(2, 10);
+  both.x[3] = both.x[2];
+  HairState alone = test::hanging_strands(2, 10);
+  alone.masses_per_strand = 10;
+  alone.x.erase(alone.x.begin(), alone.x.begin() + 10), alone.v.erase(alone.v.begin(), alone.v.begin() + 10);
+  alone.root_head.erase(alone.root_head.begin()), alone.normal_head.erase(alone.normal_head.begin());
+  HairPhysics p;
+  StepInputs in;
+  in.physics = &p, in.dt = 1.0 / 60;
+  StepScratch w1, w2;
+  for (int i = 0; i < 30; ++i) step(Integrator::implicit_euler, both, in, w1), step(Integrator::implicit_euler, alone, in, w2);
+  for (size_t k = 0; k < 10; ++k) EXPECT_EQ(both.x[10 + k], alone.x[k]) << k;
+}
