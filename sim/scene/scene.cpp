@@ -305,13 +305,13 @@ void read_motion(const Section& top, MotionSpec& motion) {
 }
 
 void read_forces(const Section& top, ForcesSpec& forces) {
-  const Section s = top.section("forces", {"gravity_mps2", "air_friction_n_s_per_m", "scalp_friction",
-                                           "scalp_absorption", "scalp_repulsion", "contact", "coulomb_mu"});
+  const Section s = top.section("forces", {"gravity_mps2", "air_friction_n_s_per_m", "scalp_friction_n_s_per_m",
+                                           "scalp_absorption_n_s_per_m", "scalp_repulsion_n_s_per_m", "contact", "coulomb_mu"});
   s.read("gravity_mps2", forces.gravity_mps2, closed(0.0, 100.0));
   s.read("air_friction_n_s_per_m", forces.air_friction_n_s_per_m, kNonNegative);
-  s.read("scalp_friction", forces.scalp_friction, kNonNegative);
-  s.read("scalp_absorption", forces.scalp_absorption, kNonNegative);
-  s.read("scalp_repulsion", forces.scalp_repulsion, kNonNegative);
+  s.read("scalp_friction_n_s_per_m", forces.scalp_friction_n_s_per_m, kNonNegative);
+  s.read("scalp_absorption_n_s_per_m", forces.scalp_absorption_n_s_per_m, kNonNegative);
+  s.read("scalp_repulsion_n_s_per_m", forces.scalp_repulsion_n_s_per_m, kNonNegative);
   s.read("contact", forces.contact, kAllContactModels, contact_model_name);
   s.read("coulomb_mu", forces.coulomb_mu, kNonNegative);
 }
@@ -487,9 +487,9 @@ json scene_to_json(const Scene& s, const std::filesystem::path& written_in) {
       {"forces",
        {{"gravity_mps2", f.gravity_mps2},
         {"air_friction_n_s_per_m", f.air_friction_n_s_per_m},
-        {"scalp_friction", f.scalp_friction},
-        {"scalp_absorption", f.scalp_absorption},
-        {"scalp_repulsion", f.scalp_repulsion},
+        {"scalp_friction_n_s_per_m", f.scalp_friction_n_s_per_m},
+        {"scalp_absorption_n_s_per_m", f.scalp_absorption_n_s_per_m},
+        {"scalp_repulsion_n_s_per_m", f.scalp_repulsion_n_s_per_m},
         {"contact", contact_model_name(f.contact)},
         {"coulomb_mu", f.coulomb_mu}}},
       {"collision",

@@ -105,9 +105,9 @@ struct TimeSpec {
 struct ForcesSpec {
   double gravity_mps2 = 9.81;             // 0 .. 100, along the world's -Y
   double air_friction_n_s_per_m = 1e-5;   // >= 0
-  double scalp_friction = 0.0;            // >= 0
-  double scalp_absorption = 0.0;          // >= 0
-  double scalp_repulsion = 0.0;           // >= 0
+  double scalp_friction_n_s_per_m = 0;          // >= 0
+  double scalp_absorption_n_s_per_m = 0;        // >= 0
+  double scalp_repulsion_n_s_per_m = 0;         // >= 0
   ContactModel contact = ContactModel::paper;
   double coulomb_mu = 0.3;                // >= 0
   bool operator==(const ForcesSpec&) const = default;

@@ -31,9 +31,9 @@ HairPhysics physics_of(const Scene& sc) {
   p.bending_n_per_m = sc.hair.bending_n_per_m;
   p.air_friction_n_s_per_m = sc.forces.air_friction_n_s_per_m;
   p.wind_mps = sc.wind.velocity_mps;
-  p.scalp_friction_n_s_per_m = sc.forces.scalp_friction;
-  p.scalp_absorption_n_s_per_m = sc.forces.scalp_absorption;
-  p.scalp_repulsion_n_s_per_m = sc.forces.scalp_repulsion;
+  p.scalp_friction_n_s_per_m = sc.forces.scalp_friction_n_s_per_m;
+  p.scalp_absorption_n_s_per_m = sc.forces.scalp_absorption_n_s_per_m;
+  p.scalp_repulsion_n_s_per_m = sc.forces.scalp_repulsion_n_s_per_m;
   p.coulomb_mu = sc.forces.coulomb_mu;
   return p;
 }

@@ -72,8 +72,8 @@ TEST(Scene, ReadsEveryKey) {
     "wind": {"velocity_mps": [1.5, 0, -0.25]},
     "time": {"frame_s": 0.01, "substeps": 4, "duration_s": 12.5},
     "integrator": "implicit_euler",
-    "forces": {"gravity_mps2": 3.7, "air_friction_n_s_per_m": 2e-5, "scalp_friction": 0.1,
-               "scalp_absorption": 0.2, "scalp_repulsion": 0.3, "contact": "projection", "coulomb_mu": 0.45},
+    "forces": {"gravity_mps2": 3.7, "air_friction_n_s_per_m": 2e-5, "scalp_friction_n_s_per_m": 0.1,
+               "scalp_absorption_n_s_per_m": 0.2, "scalp_repulsion_n_s_per_m": 0.3, "contact": "projection", "coulomb_mu": 0.45},
     "collision": {"scalp": "paper_binary_search", "hair": "paper_strand_boxes",
                   "hair_tolerance_m": 0.001, "shell_thickness_m": 0.003},
     "outputs": {"frames_every": 2, "render_frames": [0, 10, 45], "render_size": [640, 360]},
@@ -178,6 +178,14 @@ TEST(Scene, UnknownKeysNameTheFullPathAndSuggestTheClosest) {
   EXPECT_EQ(error_of({{"package", "p"}, {"time", {{"colour", 1}}}}), "scene.json: unknown key \"time.colour\"");
   EXPECT_EQ(error_of(json::parse(R"({"package": "p", "motion": {"keyframes": [{"t_s": 0}, {"t": 1}]}})")),
             "scene.json: unknown key \"motion.keyframes[1].t\" (did you mean \"motion.keyframes[1].t_s\"?)");
+}
+
+// The paper's scalp coefficients carry their unit in their names now; a
+// scene written before is told the new name.
+TEST(Scene, TheScalpCoefficientsOldNamesPointToTheirNewOnes) {
+  for (const char* k : {"scalp_friction", "scalp_absorption", "scalp_repulsion"})
+    EXPECT_EQ(error_of({{"package", "p"}, {"forces", {{k, 0.1}}}}),
+              std::string("scene.json: unknown key \"forces.") + k + "\" (did you mean \"forces." + k + "_n_s_per_m\"?)");
 }
 
 TEST(Scene, WrongTypesNameTheKeyAndTheExpectedType) {
