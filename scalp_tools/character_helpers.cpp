@@ -24,10 +24,8 @@ void add_part(TriMesh& mesh, const TriMesh& piece, const std::string& name) {
 }
 
 TriMesh ellipsoid(const Eigen::Vector3d& centre, const Eigen::Vector3d& semi_axes) {
-  SyntheticHeadParams p;
-  p.subdivisions = 2;
-  TriMesh m = make_synthetic_head(p);
-  m.parts.clear(), m.face_part.clear(), m.corner_uv.clear();
+  TriMesh m;
+  geodesic_sphere(2, m.vertices, m.faces);
   for (auto& v : m.vertices) v = centre + v.normalized().cwiseProduct(semi_axes);
   return m;
 }

@@ -1,5 +1,7 @@
 #include "sim/physics/hair_contact.h"
 
+#include <algorithm>
+
 namespace hairlod {
 namespace {
 
@@ -8,11 +10,13 @@ namespace {
 // when repulsion dominates).
 void paper_response(HairState& s, const HairPhysics& p, const std::vector<ClosePair>& pairs, double dt) {
   const double c = paper_response_coefficient(p);
-  thread_local std::vector<char> collided;
-  collided.assign(s.x.size(), 0);
-  for (const ClosePair& pr : pairs) collided[size_t(pr.i)] = collided[size_t(pr.j)] = 1;
-  for (size_t i = 0; i < s.x.size(); ++i)
-    if (collided[i] && !s.is_root(i)) s.v[i] *= c * dt / s.mass_kg;  // zeroed, then the force for one step
+  thread_local std::vector<int> collided;
+  collided.clear();
+  for (const ClosePair& pr : pairs) collided.push_back(pr.i), collided.push_back(pr.j);
+  std::sort(collided.begin(), collided.end());
+  collided.erase(std::unique(collided.begin(), collided.end()), collided.end());
+  for (const int i : collided)
+    if (!s.is_root(size_t(i))) s.v[size_t(i)] *= c * dt / s.mass_kg;  // zeroed, then the force for one step
 }
 
 void push_apart(HairState& s, const std::vector<ClosePair>& pairs, double tolerance_m, const StepInputs& in) {

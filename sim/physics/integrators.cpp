@@ -1,7 +1,6 @@
 #include "sim/physics/integrators.h"
 
 #include "core/error.h"
-#include "sim/physics/block_band.h"
 #include "sim/physics/forces.h"
 
 namespace hairlod {
@@ -114,8 +113,9 @@ StepStats implicit_euler_step(HairState& s, const StepInputs& in, StepScratch& w
   total_forces(s, p, w.f);
   st.scalp_contacts = paper_contact(s, in, w.f);
   pin_roots(s, in);
-  BlockBand A;
-  Eigen::VectorXd b(dofs);
+  BlockBand& A = w.band;
+  Eigen::VectorXd& b = w.rhs;
+  b.resize(dofs);
   for (int strand = 0; strand < s.strands(); ++strand) {
     const size_t base = size_t(strand) * n;
     A.reset(n - 1);

@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/physics/block_band.h"
 #include "sim/physics/hair_state.h"
 #include "sim/physics/scalp_contact.h"
 
@@ -46,11 +47,12 @@ struct StepStats {
   int scalp_contacts = 0;
 };
 
-// Reused buffers (no allocation per step once sized; implicit Euler still
-// allocates its band matrix each step).
+// Reused buffers (no allocation per step once sized).
 struct StepScratch {
   std::vector<Eigen::Vector3d> f, x_prev, a_prev, v_now, predicted;
   std::vector<double> lambda;  // xpbd: per segment
+  BlockBand band;              // implicit Euler: one strand's system
+  Eigen::VectorXd rhs;
 };
 
 StepStats step(Integrator method, HairState& s, const StepInputs& in, StepScratch& scratch);

@@ -38,7 +38,8 @@ double bump(const Eigen::Vector3d& d, const Eigen::Vector3d& centre, double widt
   return std::exp(-0.5 * angle * angle / (width * width));
 }
 
-// Geodesic sphere: an icosahedron, each face split 1-to-4 `levels` times.
+}  // namespace
+
 void geodesic_sphere(int levels, std::vector<Eigen::Vector3d>& v, std::vector<Eigen::Vector3i>& f) {
   const double t = (1.0 + std::sqrt(5.0)) / 2.0;
   v = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
@@ -64,8 +65,6 @@ void geodesic_sphere(int levels, std::vector<Eigen::Vector3d>& v, std::vector<Ei
     f.swap(next);
   }
 }
-
-}  // namespace
 
 double synthetic_head_radius(const SyntheticHeadParams& p, const Eigen::Vector3d& dir) {
   const Eigen::Vector3d d = dir.normalized();

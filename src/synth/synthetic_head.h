@@ -31,6 +31,10 @@ struct SyntheticHeadParams {
   int subdivisions = 5;  // geodesic sphere: 20 * 4^n faces (5 -> 20480)
 };
 
+// Geodesic sphere of unit radius: an icosahedron, each face split 1-to-4
+// `levels` times (20 * 4^levels faces).
+void geodesic_sphere(int levels, std::vector<Eigen::Vector3d>& vertices, std::vector<Eigen::Vector3i>& faces);
+
 // Radius of the surface along unit direction `dir`.
 double synthetic_head_radius(const SyntheticHeadParams& params, const Eigen::Vector3d& dir);
 // Signed radial gap |p| - r(p/|p|): negative inside, positive outside.
