@@ -22,7 +22,9 @@ add_library(hairlod_scene STATIC
   scene/head_motion.cpp
   scene/run_scene.cpp
   scene/scene.cpp
+  scene/scene_keys.cpp
   scene/scene_sim.cpp
+  scene/stepper.cpp
 )
 target_include_directories(hairlod_scene PUBLIC ${HAIRLOD_SIM_INCLUDES})
 target_link_libraries(hairlod_scene PUBLIC hairlod_physics hairlod_core nlohmann_json::nlohmann_json

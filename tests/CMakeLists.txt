@@ -22,6 +22,7 @@ add_executable(hairlod_tests
   src/geometry/test_mesh_topology.cpp
   src/geometry/test_weld_vertices.cpp
   src/io/test_import_mesh.cpp
+  src/io/test_atomic_write.cpp
   src/io/test_read_hair.cpp
   src/render/test_render_scene.cpp
   src/synth/test_synthetic_head.cpp
@@ -41,6 +42,8 @@ add_executable(hairlod_tests
   sim/scene/test_head_motion.cpp
   sim/scene/test_run_scene.cpp
   sim/scene/test_scene.cpp
+  sim/scene/test_scene_format.cpp
+  sim/scene/test_stepper.cpp
   sim/studies/test_stability.cpp
 )
 target_include_directories(hairlod_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

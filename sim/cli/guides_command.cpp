@@ -33,16 +33,16 @@ struct GuidesOptions {
 void run_guides(const GuidesOptions& o) {
   Scene scene = read_scene(o.scene);
   scene.hair.strands = o.guides;
-  scene.hair.representation = Representation::strands;
+  scene.representation = Representation::strands;
   const auto motion = [&](double t) { return world_from_head(scene.motion, t); };
-  const size_t package_roots = read_package(scene.package).roots.size();
-  if (size_t(o.render_strands) > package_roots)
-    throw Error(o.scene + ": the package has " + std::to_string(package_roots) + " roots, fewer than the " +
+  const Package package = read_package(scene.package);
+  const PackageRoots& roots = package.roots;
+  if (size_t(o.render_strands) > roots.size())
+    throw Error(o.scene + ": the package has " + std::to_string(roots.size()) + " roots, fewer than the " +
                 std::to_string(o.render_strands) + " render strands asked (preprocess with --roots " +
                 std::to_string(o.render_strands) + ")");
   std::fprintf(stderr, "hairsim guides: growing and settling %d guides x %d masses\n", o.guides, scene.hair.masses);
-  SceneSim sim(scene, motion(0));
-  const PackageRoots& roots = sim.package().roots;
+  SceneSim sim(scene, package, motion);
   // Render roots: a seeded choice of the package's roots (all of them when as many are asked).
   std::vector<int> order(roots.size());
   std::iota(order.begin(), order.end(), 0);
@@ -60,29 +60,28 @@ void run_guides(const GuidesOptions& o) {
   const int frames = scene_frames(scene);
   std::vector<Eigen::Vector3f> guides, strands;
   double sim_ms = 0, interp_ms = 0, interp_max_ms = 0;
-  double t = 0;
   for (int f = 0; f < frames; ++f) {
     t0 = Clock::now();
-    sim.advance(t, motion);
+    sim.advance();
     sim_ms += ms_since(t0);
     t0 = Clock::now();
     positions_as_float(sim.state(), guides);
-    interpolate_strands(ties, guides, motion(t).cast<float>(), strands, scene_threads(scene));
+    interpolate_strands(ties, guides, motion(sim.t_s()).cast<float>(), strands, scene_threads(scene));
     const double ms = ms_since(t0);
     interp_ms += ms, interp_max_ms = std::max(interp_max_ms, ms);
     if ((f + 1) % 10 == 0 || f + 1 == frames) std::fprintf(stderr, "hairsim guides: frame %d/%d\n", f + 1, frames);
   }
-  const double t_end = t;
+  const double t_end = sim.t_s();
   t0 = Clock::now();
   GlPrimitive lines = strand_lines_primitive(strands, o.render_points);
   const double buffers_ms = ms_since(t0);
   const Eigen::Isometry3d pose = motion(t_end);
-  std::vector<GlPrimitive> prims = posed_head_primitives(sim.package(), pose);
+  std::vector<GlPrimitive> prims = posed_head_primitives(package, pose);
   prims.push_back(std::move(lines));
   const OffscreenGl gl;
   OffscreenRenderer renderer;
   RenderRequest rr;
-  rr.width = scene.outputs.render_size[0], rr.height = scene.outputs.render_size[1];
+  rr.width = scene.outputs.render_size_px[0], rr.height = scene.outputs.render_size_px[1];
   rr.kajiya_kay = scene.render.kajiya_kay;
   rr.camera = scene_camera(scene.render, 0.0);  // the path's first (nearest) key
   if (!rr.camera) rr.camera = framing_camera(prims, View::side);

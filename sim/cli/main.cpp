@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("hairsim (hairlod) ") + hairlod::kVersion);
   app.require_subcommand(1);
   hairlod::add_run_command(app);
+  hairlod::add_scene_format_command(app);
   hairlod::add_plan_command(app);
   hairlod::add_guides_command(app);
   hairlod::add_view_command(app);

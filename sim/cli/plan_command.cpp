@@ -123,7 +123,9 @@ void add_plan_command(CLI::App& app) {
       ->capture_default_str();
   cmd->callback([o] {
     o->req.scene = read_scene(o->scene);
-    const PlanResult r = plan_levels(o->req, [](const std::string& s) { std::fprintf(stderr, "hairsim plan: %s\n", s.c_str()); });
+    const Package package = read_package(o->req.scene.package);
+    const PlanResult r =
+        plan_levels(o->req, package, [](const std::string& s) { std::fprintf(stderr, "hairsim plan: %s\n", s.c_str()); });
     const std::filesystem::path dir(o->out);
     std::string command = "hairsim plan --scene " + o->scene + " --out " + o->out + " --budget " +
                           std::to_string(o->req.budget) + " --samples " + std::to_string(o->req.samples) +

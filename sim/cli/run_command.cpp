@@ -3,25 +3,27 @@
 #include <unistd.h>
 
 #include <cstdio>
-#include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "core/error.h"
 #include "core/stopwatch.h"
+#include "geometry/triangle_quality.h"
 #include "io/atomic_write.h"
 #include "io/write_png.h"
 #include "render/offscreen_gl.h"
 #include "render/render_scene.h"
-#include "geometry/triangle_quality.h"
-#include "sim/scene/grow_skeletons.h"
 #include "sim/lod/hair_geometry.h"
 #include "sim/lod/hair_view.h"
 #include "sim/lod/lod_geometry.h"
+#include "sim/scene/grow_skeletons.h"
 #include "sim/scene/run_scene.h"
 
 namespace hairlod {
 namespace {
+
+using json = nlohmann::json;
 
 // A bar on a terminal, a line every 10 % otherwise.
 void show_progress(int frame, int frames) {
@@ -37,103 +39,147 @@ void show_progress(int frame, int frames) {
   }
 }
 
-nlohmann::json pose_json(const Eigen::Isometry3d& p) {
+json pose_json(const Eigen::Isometry3d& p) {
   const Eigen::Quaterniond q(p.linear());
   return {{"rotation_wxyz", {q.w(), q.x(), q.y(), q.z()}},
           {"translation_m", {p.translation().x(), p.translation().y(), p.translation().z()}}};
 }
 
+// frames.bin, written frame by frame under a temporary name, and its index.
+class FramesWriter {
+ public:
+  explicit FramesWriter(const std::filesystem::path& dir) : bin_(dir / "frames.bin") {}
+  void add(const RunFrame& f) {
+    index_.push_back({{"index", f.index}, {"t_s", f.t_s}, {"offset_bytes", bin_.size()}, {"head_pose", pose_json(f.pose)},
+                      {"scalp_contacts", f.scalp_contacts}, {"hair_pairs", f.hair_pairs}});
+    bin_.write({reinterpret_cast<const char*>(f.positions.data()), f.positions.size() * sizeof(Eigen::Vector3f)});
+  }
+  const json& index() const { return index_; }
+  void commit() { bin_.commit(); }
+
+ private:
+  AtomicFile bin_;
+  json index_ = json::array();
+};
+
+// The scene's render frames: the posed head and scalp, the hair at the level
+// of detail the scene's render section picks, from its camera or framed from the side.
+class FrameRenderer {
+ public:
+  FrameRenderer(const Scene& scene, const Package& package, const std::filesystem::path& dir)
+      : scene_(scene), package_(package), dir_(dir), per_segment_(skeletons_per_segment(scene)),
+        lod_(scene.hair.masses, per_segment_, lod_style_for(surface_area(package.scalp), scene.hair.strands)),
+        centre_head_(drape_centre(package.scalp).cast<float>()) {}
+
+  // The frame's PNG and what it drew.
+  json render(const RunFrame& f) {
+    const auto start = SteadyClock::now();
+    const std::vector<GlPrimitive> prims = posed_head_primitives(package_, f.pose);
+    RenderRequest req;
+    req.view = View::side;
+    req.width = scene_.outputs.render_size_px[0], req.height = scene_.outputs.render_size_px[1];
+    req.kajiya_kay = scene_.render.kajiya_kay;
+    req.camera = scene_camera(scene_.render, f.t_s);
+    if (!req.camera) req.camera = framing_camera(prims, req.view);
+    const std::vector<Eigen::Vector3f> roots = segment_roots(f.positions, size_t(scene_.hair.masses * per_segment_));
+    choose_levels(scene_.render, {req.camera->eye, req.camera->fov_y_deg, req.height, 2.0 * lod_.style().cluster_radius_m},
+                  roots, levels_);
+    const auto build_start = SteadyClock::now();
+    LodCounts counts;
+    lod_.build_into(f.positions, levels_, f.pose.cast<float>() * centre_head_, hair_, &counts);
+    const double build_ms = ms_since(build_start);
+    std::vector<const GlPrimitive*> drawn = hair_.drawn();
+    drawn.insert(drawn.begin(), {&prims[0], &prims[1]});
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%04d.png", f.index);
+    write_file_atomically(dir_ / name, png_bytes(renderer_.render(drawn, req)));
+    seconds_ += seconds_since(start);
+    return {{"index", f.index}, {"file", name}, {"camera_distance_m", (req.camera->eye - req.camera->target).norm()},
+            {"segments", {{"strands", counts.strands}, {"clusters", counts.clusters}, {"strips", counts.strips}}},
+            {"vertices", counts.vertices}, {"triangles", counts.triangles}, {"lines", counts.lines},
+            {"build_ms", build_ms}};
+  }
+  double seconds() const { return seconds_; }
+
+ private:
+  const Scene& scene_;
+  const Package& package_;
+  std::filesystem::path dir_;
+  int per_segment_;
+  OffscreenGl gl_;
+  OffscreenRenderer renderer_;
+  LodGeometry lod_;
+  Eigen::Vector3f centre_head_;
+  std::vector<HairLevel> levels_;
+  LodPrimitives hair_;  // rebuilt in place for every render
+  double seconds_ = 0;
+};
+
+struct RunOptions {
+  std::string scene, out;
+};
+
+void run(const RunOptions& o) {
+  const Scene scene = read_scene(o.scene);
+  const auto open_start = SteadyClock::now();
+  const Package package = read_package(scene.package);
+  const double open_s = seconds_since(open_start);
+  const std::filesystem::path dir(o.out);
+
+  FramesWriter frames(dir);
+  std::optional<FrameRenderer> renderer;
+  if (!scene.outputs.render_frames.empty()) renderer.emplace(scene, package, dir);
+  json renders = json::array();
+  const std::vector<int>& render_frames = scene.outputs.render_frames;
+  const RunSummary r = run_scene(scene, package, [&](const RunFrame& f) {
+    frames.add(f);  // every frames_every-th and every render frame
+    if (std::find(render_frames.begin(), render_frames.end(), f.index) != render_frames.end())
+      renders.push_back(renderer->render(f));
+  }, show_progress);
+  if (!r.finite)
+    throw Error(o.scene + ": the simulation blew up at frame " + std::to_string(r.first_bad_frame) +
+                " (a mass position is not finite); try a smaller time step or more substeps, or another integrator");
+
+  const double render_s = renderer ? renderer->seconds() : 0.0;
+  const json index = {
+      {"format", "frames.bin: float32 x y z per mass, masses in strand order, frames in this order"},
+      {"strands", r.strands}, {"masses_per_strand", r.masses_per_strand}, {"frame_s", scene.time.frame_s},
+      {"frames_simulated", r.frames}, {"max_stretch", r.max_stretch}, {"frames", frames.index()}, {"renders", renders},
+      {"timings_s", {{"open", open_s}, {"grow", r.timings.grow_s}, {"settle", r.timings.settle_s},
+                     {"simulate", r.timings.simulate_s}, {"render", render_s},
+                     {"ms_per_frame", 1e3 * r.timings.simulate_s / r.frames}, {"max_frame_ms", r.timings.max_frame_ms}}},
+      {"threads", scene_threads(scene)}};
+  frames.commit();
+  write_file_atomically(dir / "frames.json", index.dump(2) + "\n");
+  write_file_atomically(dir / "scene.json", scene_to_json(scene, dir).dump(2) + "\n");
+  std::fprintf(stderr, "hairsim run: %d strands x %d masses, %d frames in %.2f s on %d threads (%.3f ms per frame, "
+               "max %.3f), max stretch %.2f %%, %zu renders; wrote %s\n", r.strands, r.masses_per_strand, r.frames,
+               r.timings.simulate_s, scene_threads(scene), 1e3 * r.timings.simulate_s / r.frames, r.timings.max_frame_ms,
+               100 * r.max_stretch, renders.size(), o.out.c_str());
+}
+
 }  // namespace
 
 void add_run_command(CLI::App& app) {
-  struct Options {
-    std::string scene, out;
-  };
-  auto o = std::make_shared<Options>();
+  auto o = std::make_shared<RunOptions>();
   CLI::App* cmd = app.add_subcommand(
       "run",
       "Simulate a scene (JSON: package, hair, motion, wind, time, integrator, forces, collision,\n"
-      "outputs; unknown keys are errors). Writes DIR/frames.bin (float32 x y z of every mass, frame\n"
-      "after frame), DIR/frames.json (the index: frames, times, head poses, contacts, timings),\n"
-      "DIR/scene.json (the effective scene) and DIR/frame_NNNN.png for the scene's render_frames:\n"
-      "the hair drawn at the level the scene's render section picks (by camera distance, or fixed),\n"
-      "from its camera keys or framed from the side.");
+      "outputs, render; unknown keys are errors; `hairsim scene-format` lists every key). Writes\n"
+      "DIR/frames.bin (float32 x y z of every mass, frame after frame), DIR/frames.json (the index:\n"
+      "frames, times, head poses, contacts, timings), DIR/scene.json (the effective scene) and\n"
+      "DIR/frame_NNNN.png for the scene's render_frames: the hair drawn at the level the scene's render\n"
+      "section picks (by camera distance, or fixed), from its camera keys or framed from the side.");
   cmd->add_option("--scene", o->scene, "Scene file (JSON)")->required();
   cmd->add_option("--out", o->out, "Output folder")->required();
-  cmd->callback([o] {
-    const Scene scene = read_scene(o->scene);
-    const RunResult r = run_scene(scene, show_progress);
-    if (!r.finite) throw Error(o->scene + ": the simulation blew up (a mass position is not finite); try a smaller "
-                               "time step or more substeps, or another integrator");
-    const std::filesystem::path dir(o->out);
-    std::string bin;
-    nlohmann::json frames = nlohmann::json::array();
-    for (const RunFrame& f : r.kept) {
-      frames.push_back({{"index", f.index}, {"t_s", f.t_s}, {"offset_bytes", bin.size()}, {"head_pose", pose_json(f.pose)},
-                        {"scalp_contacts", f.scalp_contacts}, {"hair_pairs", f.hair_pairs}});
-      bin.append(reinterpret_cast<const char*>(f.positions.data()), f.positions.size() * sizeof(Eigen::Vector3f));
-    }
-    // Renders of the chosen frames: the posed head and scalp, the hair at its level of detail.
-    const auto render_start = SteadyClock::now();
-    int rendered = 0;
-    nlohmann::json renders = nlohmann::json::array();
-    if (!scene.outputs.render_frames.empty()) {
-      const OffscreenGl gl;
-      OffscreenRenderer renderer;
-      const int per_segment = scene.hair.representation == Representation::clusters ? 3 : 1;
-      const LodGeometry lod(r.masses_per_strand, per_segment,
-                            lod_style_for(surface_area(r.package.scalp), r.strands / per_segment));
-      const Eigen::Vector3f centre_head = drape_centre(r.package.scalp).cast<float>();
-      std::vector<HairLevel> levels;
-      LodPrimitives hair;  // rebuilt in place for every render
-      for (const RunFrame& f : r.kept) {
-        if (std::find(scene.outputs.render_frames.begin(), scene.outputs.render_frames.end(), f.index) ==
-            scene.outputs.render_frames.end())
-          continue;
-        const std::vector<GlPrimitive> prims = posed_head_primitives(r.package, f.pose);
-        RenderRequest req;
-        req.view = View::side;
-        req.width = scene.outputs.render_size[0], req.height = scene.outputs.render_size[1];
-        req.kajiya_kay = scene.render.kajiya_kay;
-        req.camera = scene_camera(scene.render, f.t_s);
-        if (!req.camera) req.camera = framing_camera(prims, req.view);
-        const std::vector<Eigen::Vector3f> roots = segment_roots(f.positions, size_t(r.masses_per_strand * per_segment));
-        choose_levels(scene.render, {req.camera->eye, req.camera->fov_y_deg, req.height, 2.0 * lod.style().cluster_radius_m},
-                      roots, levels);
-        const auto build_start = SteadyClock::now();
-        LodCounts counts;
-        lod.build_into(f.positions, levels, (f.pose.cast<float>() * centre_head), hair, &counts);
-        const double build_ms = ms_since(build_start);
-        std::vector<const GlPrimitive*> drawn = hair.drawn();
-        drawn.insert(drawn.begin(), {&prims[0], &prims[1]});
-        char name[32];
-        std::snprintf(name, sizeof name, "frame_%04d.png", f.index);
-        write_file_atomically(dir / name, png_bytes(renderer.render(drawn, req)));
-        renders.push_back({{"index", f.index}, {"file", name},
-                           {"camera_distance_m", (req.camera->eye - req.camera->target).norm()},
-                           {"segments", {{"strands", counts.strands}, {"clusters", counts.clusters}, {"strips", counts.strips}}},
-                           {"vertices", counts.vertices}, {"triangles", counts.triangles}, {"lines", counts.lines},
-                           {"build_ms", build_ms}});
-        ++rendered;
-      }
-    }
-    const double render_s = seconds_since(render_start);
-    const nlohmann::json index = {
-        {"format", "frames.bin: float32 x y z per mass, masses in strand order, frames in this order"},
-        {"strands", r.strands}, {"masses_per_strand", r.masses_per_strand}, {"frame_s", scene.time.frame_s},
-        {"frames_simulated", r.frames}, {"max_stretch", r.max_stretch}, {"frames", frames}, {"renders", renders},
-        {"timings_s", {{"open", r.timings.open_s}, {"grow", r.timings.grow_s}, {"settle", r.timings.settle_s},
-                       {"simulate", r.timings.simulate_s}, {"render", render_s},
-                       {"ms_per_frame", 1e3 * r.timings.simulate_s / r.frames}, {"max_frame_ms", r.timings.max_frame_ms}}},
-        {"threads", scene_threads(scene)}};
-    write_file_atomically(dir / "frames.bin", bin);
-    write_file_atomically(dir / "frames.json", index.dump(2) + "\n");
-    write_file_atomically(dir / "scene.json", scene_to_json(scene, dir).dump(2) + "\n");
-    std::fprintf(stderr, "hairsim run: %d strands x %d masses, %d frames in %.2f s on %d threads (%.3f ms per frame, "
-                 "max %.3f), max stretch %.2f %%, %d renders; wrote %s\n", r.strands, r.masses_per_strand, r.frames,
-                 r.timings.simulate_s, scene_threads(scene), 1e3 * r.timings.simulate_s / r.frames, r.timings.max_frame_ms, 100 * r.max_stretch,
-                 rendered, o->out.c_str());
-  });
+  cmd->callback([o] { run(*o); });
+}
+
+void add_scene_format_command(CLI::App& app) {
+  app.add_subcommand("scene-format",
+                     "Print the scene format as Markdown: every key with its type, unit, range, default and meaning\n"
+                     "(from the tables that read scenes; docs/scene_format.md is this output).")
+      ->callback([] { std::fputs(scene_format_markdown().c_str(), stdout); });
 }
 
 }  // namespace hairlod

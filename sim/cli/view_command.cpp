@@ -148,43 +148,116 @@ struct ViewOptions {
   double spin_deg = 0;     // the head turns this much over --frames (scripted)
 };
 
+// GLFW and a window with an OpenGL 3.3 core context, closed on destruction.
+class Window {
+ public:
+  Window(int width, int height) {
+    static std::string glfw_error;
+    glfwSetErrorCallback([](int, const char* what) { glfw_error = what; });
+    if (!glfwInit())
+      throw Error("hairsim view: no display (GLFW: " + glfw_error +
+                  "); set DISPLAY, or run it under xvfb-run (sudo apt-get install xvfb)");
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    glfwWindowHint(GLFW_SAMPLES, 4);
+    window_ = glfwCreateWindow(width, height, "hairsim view", nullptr, nullptr);
+    if (!window_) {
+      glfwTerminate();
+      throw Error("hairsim view: cannot open an OpenGL 3.3 core window (GLFW: " + glfw_error +
+                  "); install libgl1-mesa-dri");
+    }
+    glfwMakeContextCurrent(window_);
+    glfwSwapInterval(0);
+    glEnable(GL_MULTISAMPLE);
+  }
+  ~Window() { glfwTerminate(); }
+  Window(const Window&) = delete;
+  Window& operator=(const Window&) = delete;
+
+  // The mouse and keys write into c from now on.
+  void listen(Controls& c) {
+    glfwSetWindowUserPointer(window_, &c);
+    glfwSetKeyCallback(window_, on_key);
+    glfwSetMouseButtonCallback(window_, on_button);
+    glfwSetCursorPosCallback(window_, on_cursor);
+    glfwSetScrollCallback(window_, on_scroll);
+  }
+  GLFWwindow* get() const { return window_; }
+
+ private:
+  GLFWwindow* window_ = nullptr;
+};
+
+// The camera looks at the head's centre from the front and a little above.
+Camera orbit_camera(const Eigen::Vector3f& centre, double distance_m, double fov_deg) {
+  Camera cam;
+  cam.target = centre;
+  cam.eye = centre + float(distance_m) * Eigen::Vector3f(0.35f, 0.25f, 0.9f).normalized();
+  cam.fov_y_deg = float(fov_deg);
+  cam.near_m = std::max(0.01f, 0.05f * float(distance_m)), cam.far_m = float(distance_m) + 10.f;
+  return cam;
+}
+
+// What one frame cost and drew.
+struct FrameReport {
+  double frame_ms = 0, sim_ms = 0, build_ms = 0, draw_ms = 0, camera_m = 0;
+  LevelChoice level = LevelChoice::by_distance;
+  LodCounts counts;
+  int scalp_contacts = 0;
+};
+
+// Frame time, level and camera distance; the keys.
+void draw_overlay(Overlay& overlay, int fw, int fh, const FrameReport& r) {
+  RgbaImage text;
+  text.width = fw, text.height = fh;
+  text.pixels.assign(size_t(fw) * size_t(fh) * 4, 0);
+  const uint8_t ink[4] = {15, 15, 15, 255}, box[4] = {255, 255, 255, 210};
+  char line[256];
+  std::snprintf(line, sizeof line, "FRAME %.1f MS (SIM %.1f GEOMETRY %.1f)  CAMERA %.2f M", r.frame_ms, r.sim_ms,
+                r.build_ms, r.camera_m);
+  draw_text(text, 10, 10, line, 2, ink, box);
+  std::snprintf(line, sizeof line, "LEVEL %s: %d STRANDS %d CLUSTERS %d STRIPS  CONTACTS %d",
+                std::string(level_choice_name(r.level)).c_str(), r.counts.strands, r.counts.clusters, r.counts.strips,
+                r.scalp_contacts);
+  draw_text(text, 10, 30, line, 2, ink, box);
+  draw_text(text, 10, fh - 24,
+            "DRAG: TURN HEAD  ARROWS/PGUP/PGDN: MOVE  SCROLL +/-: ZOOM  L: LEVEL  K: HIGHLIGHT  SPACE: PAUSE  R: RESET  Q: QUIT",
+            1, ink, box);
+  overlay.draw(text);
+}
+
+void log_frame(std::ofstream& log, int frame, const FrameReport& r) {
+  log << "{\"frame\": " << frame << ", \"ms\": " << r.frame_ms << ", \"sim_ms\": " << r.sim_ms << ", \"geometry_ms\": "
+      << r.build_ms << ", \"draw_ms\": " << r.draw_ms << ", \"camera_m\": " << r.camera_m << ", \"strands\": "
+      << r.counts.strands << ", \"clusters\": " << r.counts.clusters << ", \"strips\": " << r.counts.strips << "}\n";
+}
+
 void run_viewer(const ViewOptions& o) {
   const Scene scene = read_scene(o.scene);
-  static std::string glfw_error;
-  glfwSetErrorCallback([](int, const char* what) { glfw_error = what; });
-  if (!glfwInit())
-    throw Error("hairsim view: no display (GLFW: " + glfw_error +
-                "); set DISPLAY, or run it under xvfb-run (sudo apt-get install xvfb)");
-  struct Terminate {
-    ~Terminate() { glfwTerminate(); }
-  } terminate;
-  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
-  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
-  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
-  glfwWindowHint(GLFW_SAMPLES, 4);
-  GLFWwindow* window = glfwCreateWindow(o.width, o.height, "hairsim view", nullptr, nullptr);
-  if (!window)
-    throw Error("hairsim view: cannot open an OpenGL 3.3 core window (GLFW: " + glfw_error +
-                "); install libgl1-mesa-dri");
-  glfwMakeContextCurrent(window);
-  glfwSwapInterval(0);
-  glEnable(GL_MULTISAMPLE);
-
+  Window window(o.width, o.height);
   std::fprintf(stderr, "hairsim view: %s; growing and settling %d strands\n",
                reinterpret_cast<const char*>(glGetString(GL_RENDERER)), scene.hair.strands);
   const auto motion = [&](double t) { return world_from_head(scene.motion, t); };
-  SceneSim sim(scene, motion(0));
-  const int per_segment = sim.skeletons_per_segment(), n = scene.hair.masses;
-  const int segments = sim.state().strands() / per_segment;
-  const LodGeometry lod(n, per_segment, lod_style_for(surface_area(sim.package().scalp), segments));
-  const Eigen::Vector3d centre_head = drape_centre(sim.package().scalp);
-
+  const Package package = read_package(scene.package);
+  // The head: the user's pose on top of the scene's motion, moving linearly
+  // from the last frame's user pose to this one's over the frame.
   Controls c;
-  glfwSetWindowUserPointer(window, &c);
-  glfwSetKeyCallback(window, on_key);
-  glfwSetMouseButtonCallback(window, on_button);
-  glfwSetCursorPosCallback(window, on_cursor);
-  glfwSetScrollCallback(window, on_scroll);
+  Eigen::Isometry3d previous_user = user_pose(c), user = previous_user;
+  double frame_start_s = 0;
+  const double frame_s = scene.time.frame_s;
+  SceneSim sim(scene, package, [&](double time) {
+    const double w = std::clamp((time - frame_start_s) / frame_s, 0.0, 1.0);
+    const Eigen::Quaterniond q0(previous_user.linear()), q1(user.linear());
+    Eigen::Isometry3d u = Eigen::Isometry3d::Identity();
+    u.translate((1 - w) * previous_user.translation() + w * user.translation());
+    u.rotate(q0.slerp(w, q1));
+    return u * motion(time);
+  });
+  const int per_segment = skeletons_per_segment(scene), n = scene.hair.masses;
+  const LodGeometry lod(n, per_segment, lod_style_for(surface_area(package.scalp), scene.hair.strands));
+  const Eigen::Vector3d centre_head = drape_centre(package.scalp);
+  window.listen(c);
   const double start_distance = c.distance_m;
 
   SceneRenderer renderer;
@@ -197,9 +270,8 @@ void run_viewer(const ViewOptions& o) {
   std::vector<HairLevel> levels;
   std::vector<Eigen::Vector3f> x;
   LodPrimitives hair;  // rebuilt in place every frame
-  double t = 0, frame_ms = 0;
-  Eigen::Isometry3d previous_user = user_pose(c);
-  for (int frame = 0; !glfwWindowShouldClose(window) && (o.frames == 0 || frame < o.frames); ++frame) {
+  FrameReport report;
+  for (int frame = 0; !glfwWindowShouldClose(window.get()) && (o.frames == 0 || frame < o.frames); ++frame) {
     const auto frame_start = Clock::now();
     glfwPollEvents();
     if (o.frames > 0) {  // scripted
@@ -207,81 +279,50 @@ void run_viewer(const ViewOptions& o) {
       if (o.zoom_to_m > 0) c.distance_m = start_distance * std::pow(o.zoom_to_m / start_distance, u);
       if (o.spin_deg != 0) c.yaw_deg = o.spin_deg * u;
     }
-    // The head: the user's pose on top of the scene's motion, moving linearly over the frame.
-    const Eigen::Isometry3d user = user_pose(c);
+    // Simulate.
+    user = user_pose(c);
     const auto t_sim = Clock::now();
-    FrameStats stats;
+    report.scalp_contacts = 0;
     if (!c.paused) {
-      const double t0 = t, frame_s = scene.time.frame_s;  // advance moves t on by the frame
-      const Eigen::Quaterniond q0(previous_user.linear()), q1(user.linear());
-      stats = sim.advance(t, [&](double time) {
-        const double w = std::clamp((time - t0) / frame_s, 0.0, 1.0);
-        Eigen::Isometry3d u = Eigen::Isometry3d::Identity();
-        u.translate((1 - w) * previous_user.translation() + w * user.translation());
-        u.rotate(q0.slerp(w, q1));
-        return u * motion(time);
-      });
+      frame_start_s = sim.t_s();
+      report.scalp_contacts = sim.advance().scalp_contacts;
       previous_user = user;
     }
-    const double sim_ms = ms_since(t_sim);
-    const Eigen::Isometry3d pose = user * motion(t);
+    report.sim_ms = ms_since(t_sim);
 
-    // The camera looks at the head's centre from the front and a little above.
+    // The hair's geometry at each segment's level.
+    const Eigen::Isometry3d pose = user * motion(sim.t_s());
     const Eigen::Vector3f centre = (pose * centre_head).cast<float>();
-    Camera cam;
-    cam.target = centre;
-    cam.eye = centre + float(c.distance_m) * Eigen::Vector3f(0.35f, 0.25f, 0.9f).normalized();
-    cam.fov_y_deg = float(scene.render.fov_deg);
-    cam.near_m = std::max(0.01f, 0.05f * float(c.distance_m)), cam.far_m = float(c.distance_m) + 10.f;
-
+    const Camera cam = orbit_camera(centre, c.distance_m, scene.render.fov_deg);
     const auto t_build = Clock::now();
     positions_as_float(sim.state(), x);
-    const std::vector<Eigen::Vector3f> roots = segment_roots(x, size_t(n * per_segment));
     RenderSpec spec = scene.render;
-    spec.level = kLevelCycle[c.level];
+    spec.level = report.level = kLevelCycle[c.level];
     int fw, fh;
-    glfwGetFramebufferSize(window, &fw, &fh);
-    choose_levels(spec, {cam.eye, cam.fov_y_deg, fh, 2.0 * lod.style().cluster_radius_m}, roots, levels);
-    LodCounts counts;
-    const std::vector<GlPrimitive> head = posed_head_primitives(sim.package(), pose);
-    lod.build_into(x, levels, centre, hair, &counts);
+    glfwGetFramebufferSize(window.get(), &fw, &fh);
+    choose_levels(spec, {cam.eye, cam.fov_y_deg, fh, 2.0 * lod.style().cluster_radius_m},
+                  segment_roots(x, size_t(n * per_segment)), levels);
+    const std::vector<GlPrimitive> head = posed_head_primitives(package, pose);
+    lod.build_into(x, levels, centre, hair, &report.counts);
     std::vector<const GlPrimitive*> prims = hair.drawn();
     prims.insert(prims.begin(), {&head[0], &head[1]});
-    const double build_ms = ms_since(t_build);
+    report.build_ms = ms_since(t_build);
 
+    // Draw.
     const auto t_draw = Clock::now();
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     renderer.draw(prims, cam, fw, fh, ShadingOptions{c.kajiya_kay, 2});
-    // Overlay: frame time, level and camera distance; the keys.
-    RgbaImage text;
-    text.width = fw, text.height = fh;
-    text.pixels.assign(size_t(fw) * size_t(fh) * 4, 0);
-    const uint8_t ink[4] = {15, 15, 15, 255}, box[4] = {255, 255, 255, 210};
-    char line[256];
-    std::snprintf(line, sizeof line, "FRAME %.1f MS (SIM %.1f GEOMETRY %.1f)  CAMERA %.2f M", frame_ms, sim_ms,
-                  build_ms, c.distance_m);
-    draw_text(text, 10, 10, line, 2, ink, box);
-    std::snprintf(line, sizeof line, "LEVEL %s: %d STRANDS %d CLUSTERS %d STRIPS  CONTACTS %d",
-                  std::string(level_choice_name(spec.level)).c_str(), counts.strands, counts.clusters, counts.strips,
-                  stats.scalp_contacts);
-    draw_text(text, 10, 30, line, 2, ink, box);
-    draw_text(text, 10, fh - 24, "DRAG: TURN HEAD  ARROWS/PGUP/PGDN: MOVE  SCROLL +/-: ZOOM  L: LEVEL  K: HIGHLIGHT  SPACE: PAUSE  R: RESET  Q: QUIT",
-              1, ink, box);
-    overlay.draw(text);
+    report.camera_m = c.distance_m;
+    draw_overlay(overlay, fw, fh, report);
     glFinish();
-    const double draw_ms = ms_since(t_draw);
-
-    const bool last = o.frames > 0 && frame + 1 == o.frames;
-    if (last && !o.screenshot.empty()) {
+    report.draw_ms = ms_since(t_draw);
+    if (o.frames > 0 && frame + 1 == o.frames && !o.screenshot.empty()) {
       glReadBuffer(GL_BACK);
       write_png(o.screenshot, read_pixels(fw, fh));
     }
-    glfwSwapBuffers(window);
-    frame_ms = ms_since(frame_start);
-    if (log)
-      log << "{\"frame\": " << frame << ", \"ms\": " << frame_ms << ", \"sim_ms\": " << sim_ms << ", \"geometry_ms\": "
-          << build_ms << ", \"draw_ms\": " << draw_ms << ", \"camera_m\": " << c.distance_m << ", \"strands\": "
-          << counts.strands << ", \"clusters\": " << counts.clusters << ", \"strips\": " << counts.strips << "}\n";
+    glfwSwapBuffers(window.get());
+    report.frame_ms = ms_since(frame_start);
+    if (log) log_frame(log, frame, report);
   }
   if (glGetError() != GL_NO_ERROR) throw Error("hairsim view: OpenGL reported an error");
 }

@@ -31,11 +31,10 @@ void choose_levels(const RenderSpec& r, const LevelView& view, const std::vector
                    std::vector<HairLevel>& levels) {
   levels.resize(roots.size(), HairLevel::strands);
   if (r.level == LevelChoice::by_width) {
-    const WidthThresholds t{r.strands_from_px, r.clusters_from_px, r.hysteresis};
     const double fov = view.fov_y_deg * std::numbers::pi / 180;
     for (size_t s = 0; s < roots.size(); ++s)
       levels[s] = level_by_width(
-          projected_width_px(view.segment_width_m, (roots[s] - view.eye).norm(), fov, view.viewport_px), levels[s], t);
+          projected_width_px(view.segment_width_m, (roots[s] - view.eye).norm(), fov, view.viewport_px), levels[s], r.thresholds);
     return;
   }
   if (r.level != LevelChoice::by_distance) {
@@ -45,8 +44,8 @@ void choose_levels(const RenderSpec& r, const LevelView& view, const std::vector
     std::fill(levels.begin(), levels.end(), fixed);
     return;
   }
-  const DistanceThresholds t{r.clusters_from_m, r.strips_from_m, r.hysteresis};
-  for (size_t s = 0; s < roots.size(); ++s) levels[s] = level_by_distance((roots[s] - view.eye).norm(), levels[s], t);
+  for (size_t s = 0; s < roots.size(); ++s)
+    levels[s] = level_by_distance((roots[s] - view.eye).norm(), levels[s], r.thresholds);
 }
 
 }  // namespace hairlod

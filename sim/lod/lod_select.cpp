@@ -28,7 +28,7 @@ const char* hair_level_name(HairLevel l) {
   return "?";
 }
 
-HairLevel level_by_distance(double distance_m, HairLevel current, const DistanceThresholds& t) {
+HairLevel level_by_distance(double distance_m, HairLevel current, const LevelThresholds& t) {
   return with_hysteresis(distance_m, current, t.clusters_from_m, t.strips_from_m, t.hysteresis);
 }
 
@@ -36,7 +36,7 @@ double projected_width_px(double width_m, double distance_m, double fov_y_rad, i
   return width_m * viewport_px / (2 * distance_m * std::tan(fov_y_rad / 2));
 }
 
-HairLevel level_by_width(double width_px, HairLevel current, const WidthThresholds& t) {
+HairLevel level_by_width(double width_px, HairLevel current, const LevelThresholds& t) {
   // Coarseness grows as the width shrinks: on 1 / width the thresholds ascend.
   return with_hysteresis(1 / width_px, current, 1 / t.strands_from_px, 1 / t.clusters_from_px, t.hysteresis);
 }

@@ -38,6 +38,7 @@ struct HairPhysics {
   // against it (section 2.1, steps 2-4).
   double scalp_friction_n_s_per_m = 0, scalp_absorption_n_s_per_m = 0, scalp_repulsion_n_s_per_m = 0;
   double coulomb_mu = 0.3;                    // the projection response's friction
+  bool operator==(const HairPhysics&) const = default;
 };
 
 // The paper's three contact forces together: (friction + absorption -

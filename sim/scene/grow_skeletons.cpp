@@ -61,9 +61,9 @@ class RadialScalp {
 
 }  // namespace
 
-HairState grow_skeletons(const PackageRoots& roots, const GrowParams& p) {
-  if (p.strands < 1 || p.masses < 2 || !(p.length_m > 0) || !(p.strand_mass_kg > 0) || p.skeletons_per_root < 1 ||
-      p.skeletons_per_root > 3)
+HairState grow_skeletons(const PackageRoots& roots, const GrowParams& p, const GrowLayout& layout) {
+  if (p.strands < 1 || p.masses < 2 || !(p.length_m > 0) || !(p.strand_mass_kg > 0) || layout.skeletons_per_root < 1 ||
+      layout.skeletons_per_root > 3)
     throw Error("grow: need strands >= 1, masses >= 2, positive length and mass, 1-3 skeletons per root");
   if (size_t(p.strands) > roots.size())
     throw Error("grow: " + std::to_string(p.strands) + " strands asked, the package has " +
@@ -80,7 +80,7 @@ HairState grow_skeletons(const PackageRoots& roots, const GrowParams& p) {
   s.rest_length_m = p.length_m / (p.masses - 1);
   s.mass_kg = p.strand_mass_kg / p.masses;
   const Eigen::Vector3d down(0, -1, 0);
-  const RadialScalp scalp(roots, p.drape_centre);
+  const RadialScalp scalp(roots, layout.drape_centre);
   for (int r : order) {
     const Eigen::Vector3d n = roots.normal[size_t(r)];
     Eigen::Vector3d t = down - down.dot(n) * n;  // steepest descent on the scalp
@@ -88,8 +88,8 @@ HairState grow_skeletons(const PackageRoots& roots, const GrowParams& p) {
     t.normalize();
     const Eigen::Vector3d side = n.cross(t);
     const Eigen::Vector3d offsets[3] = {side, -side, -t};  // left, right, behind
-    for (int k = 0; k < p.skeletons_per_root; ++k) {
-      const double offset = p.skeletons_per_root > 1 ? p.cluster_offset_m : 0.0;
+    for (int k = 0; k < layout.skeletons_per_root; ++k) {
+      const double offset = layout.skeletons_per_root > 1 ? layout.cluster_offset_m : 0.0;
       const Eigen::Vector3d root = roots.position[size_t(r)] + offset * offsets[k];
       s.root_head.push_back(root);
       s.normal_head.push_back(n);
@@ -99,7 +99,7 @@ HairState grow_skeletons(const PackageRoots& roots, const GrowParams& p) {
       for (int m = 0; m < p.masses; ++m) {
         s.x.push_back(x);
         s.v.push_back(Eigen::Vector3d::Zero());
-        const Eigen::Vector3d out = (x - p.drape_centre).normalized();
+        const Eigen::Vector3d out = (x - layout.drape_centre).normalized();
         Eigen::Vector3d d = down - down.dot(out) * out;
         if (out.y() <= 0) d = down;           // at or below the equator: hang
         else if (d.norm() < 1e-6) d = t;      // on the sphere's top: the root's downhill

@@ -15,12 +15,18 @@
 
 namespace hairlod {
 
+// The hair's own parameters (the scene's "hair" keys).
 struct GrowParams {
-  int strands = 100;
-  int masses = 80;
-  double length_m = 0.25;
-  double strand_mass_kg = 0.001;
-  uint64_t seed = 1;
+  int strands = 100;              // roots chosen
+  int masses = 80;                // per skeleton (the paper's 80)
+  double length_m = 0.25;         // rest length of a skeleton
+  double strand_mass_kg = 0.001;  // total mass of a skeleton
+  uint64_t seed = 1;              // the roots' shuffle
+  bool operator==(const GrowParams&) const = default;
+};
+
+// Where the skeletons go, from the package and the representation.
+struct GrowLayout {
   // Clusters (the paper): three skeletons per root, placed left, right and
   // behind around the root (cluster_offset_m along the scalp), strand after
   // strand; 1 for plain strands.
@@ -36,6 +42,6 @@ Eigen::Vector3d drape_centre(const TriMesh& scalp);
 // In the head frame (the identity pose); `strands` roots give strands *
 // skeletons_per_root skeletons. Throws Error when the package has fewer
 // roots than strands asked.
-HairState grow_skeletons(const PackageRoots& roots, const GrowParams& params);
+HairState grow_skeletons(const PackageRoots& roots, const GrowParams& params, const GrowLayout& layout = {});
 
 }  // namespace hairlod

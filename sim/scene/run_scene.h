@@ -1,14 +1,13 @@
 #pragma once
-// A scene run: the package opened, one base skeleton per chosen root grown
-// and settled on the still head (1 s of follow-the-leader with the scene's
-// scalp collision, swept when it has none, so every integrator starts from
-// the same resting hair), then the scene's motion, integrator, forces and
-// collisions frame after frame. Plain structs out; no files written here.
+// A scene run: the hair grown and settled on the package's still head
+// (sim/scene/scene_sim.h), then the scene's motion, integrator, forces and
+// collisions frame after frame. Every kept frame goes to `keep` as it is
+// made (the caller writes or renders it; nothing piles up here); the run
+// stops at the first frame with a position that is not finite.
 #include <functional>
 #include <vector>
 
 #include "gl/read_package.h"
-#include "sim/physics/hair_state.h"
 #include "sim/scene/scene.h"
 
 namespace hairlod {
@@ -22,20 +21,29 @@ struct RunFrame {
 };
 
 struct RunTimings {
-  double open_s = 0, grow_s = 0, settle_s = 0, simulate_s = 0;
+  double grow_s = 0, settle_s = 0;
+  double simulate_s = 0;  // the frames' steps only (not what `keep` does with them)
   double max_frame_ms = 0;
 };
 
-struct RunResult {
-  Package package;
-  int strands = 0, masses_per_strand = 0, frames = 0;
-  std::vector<RunFrame> kept;  // every frames_every-th frame and every render frame
+struct RunSummary {
+  int strands = 0, masses_per_strand = 0;
+  int frames = 0;           // simulated (all of the scene's unless one was not finite)
   RunTimings timings;
-  double max_stretch = 0;      // over the run
+  double max_stretch = 0;   // over the run
   bool finite = true;
+  int first_bad_frame = -1;  // the first frame with a position not finite
 };
 
+// Frame 0 (the settled hair), every frames_every-th frame and every render
+// frame, in order. The frame is reused: copy what must outlive the call.
+using FrameSink = std::function<void(const RunFrame&)>;
+
 // progress(frame, frames) after every frame.
-RunResult run_scene(const Scene& scene, const std::function<void(int, int)>& progress);
+RunSummary run_scene(const Scene& scene, const Package& package, const FrameSink& keep,
+                     const std::function<void(int, int)>& progress = nullptr);
+
+// Keeping every frame in memory, for tests and small studies.
+std::vector<RunFrame> run_scene_frames(const Scene& scene, const Package& package, RunSummary* summary = nullptr);
 
 }  // namespace hairlod

@@ -1,9 +1,10 @@
 #include "sim/scene/scene.h"
 
+#include "sim/scene/scene_keys.h"
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
-#include <initializer_list>
 #include <limits>
 #include <span>
 #include <utility>
@@ -40,6 +41,7 @@ constexpr std::string_view kContactModelNames[] = {"paper", "projection"};
 constexpr std::string_view kScalpCollisionNames[] = {"none", "paper_exhaustive", "paper_binary_search",
                                                      "bvh",  "sdf_grid",         "swept"};
 constexpr std::string_view kLevelChoiceNames[] = {"by_distance", "by_width", "strands", "clusters", "strips"};
+constexpr std::string_view kCollisionSurfaceNames[] = {"head", "scalp"};
 constexpr std::string_view kHairCollisionNames[] = {"none", "paper_exhaustive", "paper_strand_boxes", "uniform_grid"};
 
 static_assert(in_order(kAllRepresentations) && std::size(kRepresentationNames) == std::size(kAllRepresentations));
@@ -49,6 +51,7 @@ static_assert(in_order(kAllContactModels) && std::size(kContactModelNames) == st
 static_assert(in_order(kAllScalpCollisions) && std::size(kScalpCollisionNames) == std::size(kAllScalpCollisions));
 static_assert(in_order(kAllLevelChoices) && std::size(kLevelChoiceNames) == std::size(kAllLevelChoices));
 static_assert(in_order(kAllHairCollisions) && std::size(kHairCollisionNames) == std::size(kAllHairCollisions));
+static_assert(in_order(kAllCollisionSurfaces) && std::size(kCollisionSurfaceNames) == std::size(kAllCollisionSurfaces));
 
 // The scene's spelling of integrators/integrator_name, checked against kIntegratorNames.
 std::string_view integrator_label(Integrator v) { return kIntegratorNames[static_cast<int>(v)]; }
@@ -59,7 +62,6 @@ std::string_view representation_name(Representation v) { return kRepresentationN
 std::string_view motion_preset_name(MotionPreset v) { return kMotionPresetNames[static_cast<int>(v)]; }
 std::string_view contact_model_name(ContactModel v) { return kContactModelNames[static_cast<int>(v)]; }
 std::string_view scalp_collision_name(ScalpCollision v) { return kScalpCollisionNames[static_cast<int>(v)]; }
-std::string_view collision_surface_name(CollisionSurface v) { return v == CollisionSurface::head ? "head" : "scalp"; }
 std::string_view level_choice_name(LevelChoice v) { return kLevelChoiceNames[static_cast<int>(v)]; }
 std::string_view hair_collision_name(HairCollision v) { return kHairCollisionNames[static_cast<int>(v)]; }
 
@@ -82,369 +84,286 @@ std::optional<HairCollision> parse_hair_collision(std::string_view text) {
   return parse_enum(text, kAllHairCollisions, hair_collision_name);
 }
 
+std::string_view collision_surface_name(CollisionSurface v) { return kCollisionSurfaceNames[static_cast<int>(v)]; }
+
+int skeletons_per_segment(const Scene& s) { return s.representation == Representation::clusters ? 3 : 1; }
+
 namespace {
 
-// Optimal string alignment distance: Levenshtein plus adjacent
-// transpositions, so "strnads" is one edit from "strands".
-int edit_distance(std::string_view a, std::string_view b) {
-  std::vector<std::vector<int>> d(a.size() + 1, std::vector<int>(b.size() + 1));
-  for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = static_cast<int>(i);
-  for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = static_cast<int>(j);
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const int cost = a[i - 1] == b[j - 1] ? 0 : 1;
-      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
-      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
-        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
-    }
-  }
-  return d[a.size()][b.size()];
-}
+using namespace scene_keys;
 
-// The known key a typo most likely meant, if it is an obvious one. A key is
-// compared whole and cut at each '_' too, because the common slip is to drop
-// the unit ("length" for "length_m", "airfriction" for
-// "air_friction_n_s_per_m"). Allowing one edit per four characters, at most
-// two, keeps short keys from matching everything.
-std::optional<std::string_view> closest_key(std::string_view typo, std::span<const std::string_view> known) {
-  std::optional<std::string_view> best;
-  int best_distance = std::numeric_limits<int>::max();
-  for (std::string_view key : known) {
-    for (std::size_t cut = 1; cut <= key.size(); ++cut) {
-      if (cut < key.size() && key[cut] != '_') continue;
-      const std::string_view form = key.substr(0, cut);
-      const int allowed = std::min<int>(2, static_cast<int>(form.size()) / 4);
-      const int distance = edit_distance(typo, form);
-      if (distance <= allowed && distance < best_distance) {
-        best = key;
-        best_distance = distance;
-      }
-    }
-  }
-  return best;
-}
-
-// "a string", "an array", "null": what a value was instead of what we wanted.
-std::string describe_type(const json& v) {
-  if (v.is_null()) return "null";
-  const std::string type = v.type_name();
-  return (type == "object" || type == "array" ? "an " : "a ") + type;
-}
-
-// Shortest text that reads back to the same double.
-std::string show(double v) { return json(v).dump(); }
-
-std::string quoted(const std::string& key) { return "\"" + key + "\""; }
-
-// An interval of allowed doubles; infinite hi means unbounded.
-struct Bounds {
-  double lo, hi;
-  bool lo_open, hi_open;
+// The items of motion.keyframes and render.camera.
+const Key<Keyframe> kKeyframeKeys[] = {
+    key<&Keyframe::t_s>("t_s", "s", kNonNegative, "when the head is in this pose"),
+    key<&Keyframe::rotation_deg>("rotation_deg", "deg", kAnyFinite,
+                                 "XYZ Euler angles, R = Rz Ry Rx (x first), about the head frame's origin"),
+    key<&Keyframe::translation_m>("translation_m", "m", kAnyFinite, "the head's translation"),
 };
-constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr Bounds kPositive{0.0, kInf, true, true};
-constexpr Bounds kNonNegative{0.0, kInf, false, true};
-constexpr Bounds kAnyFinite{-kInf, kInf, true, true};
-constexpr Bounds closed(double lo, double hi) { return {lo, hi, false, false}; }
-constexpr Bounds left_open(double lo, double hi) { return {lo, hi, true, false}; }
-
-struct IntRange {
-  std::int64_t lo, hi;
+const Key<CameraKey> kCameraKeys[] = {
+    key<&CameraKey::t_s>("t_s", "s", kNonNegative, "when the camera is here"),
+    key<&CameraKey::eye_m>("eye_m", "m", kAnyFinite, "the camera's position, world frame"),
+    key<&CameraKey::target_m>("target_m", "m", kAnyFinite, "the point it looks at, world frame"),
 };
 
-// One JSON object of the scene at a key path ("" for the top, "hair",
-// "motion.keyframes[2]"), its keys checked against the known ones on
-// construction. read() leaves a field at its default when the key is absent.
-class Section {
- public:
-  Section(const std::string& label, const json& value, std::string path, std::initializer_list<std::string_view> known)
-      : label_(label), obj_(value), path_(std::move(path)) {
-    if (!obj_.is_object()) error(where() + " must be an object, not " + describe_type(obj_));
-    const std::vector<std::string_view> keys(known);
-    for (const auto& item : obj_.items()) {
-      const std::string& key = item.key();
-      if (std::find(keys.begin(), keys.end(), key) != keys.end()) continue;
-      std::string msg = "unknown key " + quoted(full(key));
-      if (auto guess = closest_key(key, keys)) msg += " (did you mean " + quoted(full(std::string(*guess))) + "?)";
-      error(msg);
-    }
-  }
-
-  bool has(const std::string& key) const { return obj_.contains(key); }
-  const json& at(const std::string& key) const { return obj_.at(key); }
-  std::string full(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
-
-  // The object under key (an empty one when absent).
-  Section section(const std::string& key, std::initializer_list<std::string_view> known) const {
-    static const json empty = json::object();
-    return Section(label_, has(key) ? at(key) : empty, full(key), known);
-  }
-
-  [[noreturn]] void error(const std::string& msg) const { fail(label_, msg); }
-
-  void read(const std::string& key, double& out, Bounds b) const {
-    if (has(key)) out = number(at(key), full(key), b);
-  }
-  void read(const std::string& key, int& out, IntRange r) const {
-    if (has(key)) out = static_cast<int>(integer(at(key), full(key), r));
-  }
-  void read(const std::string& key, std::uint64_t& out) const {
-    if (!has(key)) return;
-    const json& v = at(key);
-    if (!v.is_number_integer() || (!v.is_number_unsigned() && v.get<std::int64_t>() < 0))
-      error(quoted(full(key)) + " must be a non-negative integer, not " + shown(v));
-    out = v.get<std::uint64_t>();
-  }
-  void read(const std::string& key, Eigen::Vector3d& out) const {
-    if (!has(key)) return;
-    const json& v = array(at(key), full(key), 3);
-    for (int i = 0; i < 3; ++i) out[i] = number(v[i], full(key) + "[" + std::to_string(i) + "]", kAnyFinite);
-  }
-  template <class E, std::size_t N>
-  void read(const std::string& key, E& out, const E (&all)[N], std::string_view (*name)(E)) const {
-    if (!has(key)) return;
-    const json& v = at(key);
-    if (!v.is_string()) error(quoted(full(key)) + " must be a string, not " + describe_type(v));
-    if (auto e = parse_enum(v.get<std::string>(), all, name)) {
-      out = *e;
-      return;
-    }
-    std::string names;
-    for (E e : all) names += (names.empty() ? "" : ", ") + std::string(name(e));
-    error(quoted(full(key)) + " = " + v.dump() + " is not one of: " + names);
-  }
-
-  double number(const json& v, const std::string& key, Bounds b) const {
-    if (!v.is_number()) error(quoted(key) + " must be a number, not " + describe_type(v));
-    const double x = v.get<double>();
-    const bool above = b.lo_open ? x > b.lo : x >= b.lo;
-    const bool below = b.hi_open ? x < b.hi : x <= b.hi;
-    if (std::isfinite(x) && above && below) return x;
-    if (!std::isfinite(x)) error(quoted(key) + " must be finite");
-    if (b.hi == kInf) error(quoted(key) + " = " + show(x) + " must be " + (b.lo_open ? "> " : ">= ") + show(b.lo));
-    error(quoted(key) + " = " + show(x) + " is outside " + (b.lo_open ? "(" : "[") + show(b.lo) + ", " + show(b.hi) +
-          (b.hi_open ? ")" : "]"));
-  }
-
-  std::int64_t integer(const json& v, const std::string& key, IntRange r) const {
-    if (!v.is_number_integer()) error(quoted(key) + " must be an integer, not " + shown(v));
-    // An unsigned value beyond int64 is out of any range we use.
-    const bool huge = v.is_number_unsigned() && v.get<std::uint64_t>() > std::uint64_t(r.hi);
-    const std::int64_t x = huge ? r.hi : v.get<std::int64_t>();
-    if (huge || x < r.lo || x > r.hi)
-      error(quoted(key) + " = " + v.dump() + " is outside [" + std::to_string(r.lo) + ", " + std::to_string(r.hi) +
-            "]");
-    return x;
-  }
-
-  // The array at key, of exactly `size` elements when size >= 0.
-  const json& array(const json& v, const std::string& key, int size = -1) const {
-    if (!v.is_array()) error(quoted(key) + " must be an array, not " + describe_type(v));
-    if (size >= 0 && v.size() != std::size_t(size))
-      error(quoted(key) + " must have " + std::to_string(size) + " elements, not " + std::to_string(v.size()));
-    return v;
-  }
-
-  const std::string& label() const { return label_; }
-
- private:
-  std::string where() const { return path_.empty() ? "the scene" : quoted(path_); }
-  // A number is shown by value ("not 2.5"), anything else by type.
-  static std::string shown(const json& v) { return v.is_number() ? v.dump() : describe_type(v); }
-
-  const std::string& label_;
-  const json& obj_;
-  std::string path_;
-};
-
-void read_hair(const Section& top, HairSpec& hair) {
-  const Section s = top.section("hair", {"strands", "masses", "length_m", "strand_mass_kg", "stiffness_n_per_m",
-                                         "spring_damping_n_s_per_m", "bending_n_per_m", "representation", "seed"});
-  s.read("strands", hair.strands, IntRange{1, 1'000'000});
-  s.read("masses", hair.masses, IntRange{2, 10'000});
-  s.read("length_m", hair.length_m, kPositive);
-  s.read("strand_mass_kg", hair.strand_mass_kg, kPositive);
-  s.read("stiffness_n_per_m", hair.stiffness_n_per_m, kPositive);
-  s.read("spring_damping_n_s_per_m", hair.spring_damping_n_s_per_m, kNonNegative);
-  s.read("bending_n_per_m", hair.bending_n_per_m, kNonNegative);
-  s.read("representation", hair.representation, kAllRepresentations, representation_name);
-  s.read("seed", hair.seed);
-}
-
-void read_keyframes(const Section& motion, std::vector<Keyframe>& keyframes) {
-  for (const char* key : {"preset", "amplitude_deg", "frequency_hz"})
-    if (motion.has(key))
-      motion.error(quoted(motion.full(key)) + " cannot be combined with " + quoted(motion.full("keyframes")) +
-                   ": give a preset or keyframes");
-  const std::string path = motion.full("keyframes");
-  const json& list = motion.array(motion.at("keyframes"), path);
-  if (list.empty()) motion.error(quoted(path) + " needs at least one keyframe");
+// A list of objects, each read with `keys` and checked by `check`, sorted strictly by t_s.
+template <class Item, std::size_t N>
+std::vector<Item> read_list(const Reader& r, const std::string& name, const Key<Item> (&keys)[N],
+                            const std::string& empty_message, const std::string& what,
+                            std::type_identity_t<void (*)(const Reader&, const Item&)> check = nullptr) {
+  const json& list = r.array(name);
+  const std::string path = r.full(name);
+  if (list.empty()) r.error(key_quoted(path) + " " + empty_message);
+  std::vector<Item> out;
   for (std::size_t i = 0; i < list.size(); ++i) {
-    const Section s(motion.label(), list[i], path + "[" + std::to_string(i) + "]",
-                    {"t_s", "rotation_deg", "translation_m"});
-    Keyframe k;
-    s.read("t_s", k.t_s, kNonNegative);
-    s.read("rotation_deg", k.rotation_deg);
-    s.read("translation_m", k.translation_m);
-    if (!keyframes.empty() && k.t_s <= keyframes.back().t_s)
-      s.error(quoted(s.full("t_s")) + " = " + show(k.t_s) + " must be after the previous keyframe's " +
-              show(keyframes.back().t_s) + ": keyframes are sorted strictly by t_s");
-    keyframes.push_back(k);
+    const Reader item(r.label(), list[i], path + "[" + std::to_string(i) + "]");
+    item.check_known(names_of<Item>(keys));
+    Item x;
+    read_keys<Item>(item, keys, x);
+    if (check) check(item, x);
+    if (!out.empty() && x.t_s <= out.back().t_s)
+      item.error(key_quoted(item.full("t_s")) + " = " + show(x.t_s) + " must be after the previous " + what + "'s " +
+                 show(out.back().t_s) + ": " + what + "s are sorted strictly by t_s");
+    out.push_back(x);
   }
-}
-
-void read_motion(const Section& top, MotionSpec& motion) {
-  const Section s = top.section("motion", {"preset", "amplitude_deg", "frequency_hz", "keyframes"});
-  if (s.has("keyframes")) {
-    read_keyframes(s, motion.keyframes);
-    return;
-  }
-  s.read("preset", motion.preset, kAllMotionPresets, motion_preset_name);
-  s.read("amplitude_deg", motion.amplitude_deg, closed(0.0, 180.0));
-  s.read("frequency_hz", motion.frequency_hz, left_open(0.0, 100.0));
-}
-
-void read_forces(const Section& top, ForcesSpec& forces) {
-  const Section s = top.section("forces", {"gravity_mps2", "air_friction_n_s_per_m", "scalp_friction_n_s_per_m",
-                                           "scalp_absorption_n_s_per_m", "scalp_repulsion_n_s_per_m", "contact", "coulomb_mu"});
-  s.read("gravity_mps2", forces.gravity_mps2, closed(0.0, 100.0));
-  s.read("air_friction_n_s_per_m", forces.air_friction_n_s_per_m, kNonNegative);
-  s.read("scalp_friction_n_s_per_m", forces.scalp_friction_n_s_per_m, kNonNegative);
-  s.read("scalp_absorption_n_s_per_m", forces.scalp_absorption_n_s_per_m, kNonNegative);
-  s.read("scalp_repulsion_n_s_per_m", forces.scalp_repulsion_n_s_per_m, kNonNegative);
-  s.read("contact", forces.contact, kAllContactModels, contact_model_name);
-  s.read("coulomb_mu", forces.coulomb_mu, kNonNegative);
-}
-
-void read_outputs(const Section& top, OutputsSpec& outputs) {
-  const Section s = top.section("outputs", {"frames_every", "render_frames", "render_size"});
-  s.read("frames_every", outputs.frames_every, IntRange{1, 1'000'000});
-  if (s.has("render_frames")) {
-    const std::string path = s.full("render_frames");
-    const json& list = s.array(s.at("render_frames"), path);
-    for (std::size_t i = 0; i < list.size(); ++i)
-      outputs.render_frames.push_back(static_cast<int>(
-          s.integer(list[i], path + "[" + std::to_string(i) + "]", IntRange{0, std::numeric_limits<int>::max()})));
-  }
-  if (s.has("render_size")) {
-    const std::string path = s.full("render_size");
-    const json& size = s.array(s.at("render_size"), path, 2);
-    for (int i = 0; i < 2; ++i)
-      outputs.render_size[i] = static_cast<int>(s.integer(size[i], path + "[" + std::to_string(i) + "]", {16, 8192}));
-  }
-}
-
-void read_render(const Section& top, RenderSpec& r) {
-  const Section s = top.section("render", {"level", "clusters_from_m", "strips_from_m", "strands_from_px",
-                                           "clusters_from_px", "hysteresis", "kajiya_kay", "fov_deg", "camera"});
-  s.read("level", r.level, kAllLevelChoices, level_choice_name);
-  s.read("clusters_from_m", r.clusters_from_m, kPositive);
-  s.read("strips_from_m", r.strips_from_m, kPositive);
-  if (r.strips_from_m <= r.clusters_from_m)
-    s.error(quoted(s.full("strips_from_m")) + " = " + show(r.strips_from_m) + " must be more than " +
-            quoted(s.full("clusters_from_m")) + " = " + show(r.clusters_from_m));
-  s.read("strands_from_px", r.strands_from_px, kPositive);
-  s.read("clusters_from_px", r.clusters_from_px, kPositive);
-  if (r.clusters_from_px >= r.strands_from_px)
-    s.error(quoted(s.full("clusters_from_px")) + " = " + show(r.clusters_from_px) + " must be less than " +
-            quoted(s.full("strands_from_px")) + " = " + show(r.strands_from_px));
-  s.read("hysteresis", r.hysteresis, Bounds{0.0, 0.5, false, true});
-  if (s.has("kajiya_kay")) {
-    if (!s.at("kajiya_kay").is_boolean())
-      s.error(quoted(s.full("kajiya_kay")) + " must be true or false, not " + describe_type(s.at("kajiya_kay")));
-    r.kajiya_kay = s.at("kajiya_kay").get<bool>();
-  }
-  s.read("fov_deg", r.fov_deg, Bounds{1.0, 150.0, true, true});
-  if (!s.has("camera")) return;
-  const std::string path = s.full("camera");
-  const json& list = s.array(s.at("camera"), path);
-  if (list.empty()) s.error(quoted(path) + " needs at least one key (or leave it out to frame the head)");
-  for (std::size_t i = 0; i < list.size(); ++i) {
-    const Section k(s.label(), list[i], path + "[" + std::to_string(i) + "]", {"t_s", "eye_m", "target_m"});
-    CameraKey key;
-    k.read("t_s", key.t_s, kNonNegative);
-    k.read("eye_m", key.eye_m);
-    k.read("target_m", key.target_m);
-    if ((key.eye_m - key.target_m).norm() < 1e-6) k.error(quoted(k.full("eye_m")) + " is on the target");
-    if (!r.camera.empty() && key.t_s <= r.camera.back().t_s)
-      k.error(quoted(k.full("t_s")) + " = " + show(key.t_s) + " must be after the previous key's " +
-              show(r.camera.back().t_s) + ": camera keys are sorted strictly by t_s");
-    r.camera.push_back(key);
-  }
-}
-
-json vec3_json(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
-
-json motion_json(const MotionSpec& m) {
-  if (m.keyframes.empty())
-    return {{"preset", motion_preset_name(m.preset)}, {"amplitude_deg", m.amplitude_deg},
-            {"frequency_hz", m.frequency_hz}};
-  json keyframes = json::array();
-  for (const Keyframe& k : m.keyframes)
-    keyframes.push_back(json{{"t_s", k.t_s},
-                             {"rotation_deg", vec3_json(k.rotation_deg)},
-                             {"translation_m", vec3_json(k.translation_m)}});
-  return {{"keyframes", keyframes}};
-}
-
-json render_json(const RenderSpec& r) {
-  json camera = json::array();
-  for (const CameraKey& k : r.camera)
-    camera.push_back({{"t_s", k.t_s}, {"eye_m", vec3_json(k.eye_m)}, {"target_m", vec3_json(k.target_m)}});
-  json out = {{"level", level_choice_name(r.level)}, {"clusters_from_m", r.clusters_from_m},
-              {"strips_from_m", r.strips_from_m},    {"strands_from_px", r.strands_from_px},
-              {"clusters_from_px", r.clusters_from_px}, {"hysteresis", r.hysteresis},
-              {"kajiya_kay", r.kajiya_kay},          {"fov_deg", r.fov_deg}};
-  if (!camera.empty()) out["camera"] = camera;
   return out;
 }
+
+template <class Item, std::size_t N>
+json list_json(const std::vector<Item>& items, const Key<Item> (&keys)[N]) {
+  json out = json::array();
+  for (const Item& x : items) out.push_back(write_keys<Item>(keys, x));
+  return out;
+}
+
+bool preset_motion(const Scene& s) { return s.motion.keyframes.empty(); }
+
+Key<Scene> only_for_presets(Key<Scene> k) {
+  k.written = preset_motion;
+  return k;
+}
+
+Key<Scene> keyframes_key() {
+  Key<Scene> k{"keyframes", "", kAnyFinite,
+               "poses the head moves through linearly (slerp), held before the first and after the last; "
+               "instead of a preset"};
+  k.type = "list of keyframes (below)";
+  k.read = [](const Reader& r, const std::string& name, Scene& s) {
+    for (const char* preset_key : {"preset", "amplitude_deg", "frequency_hz"})
+      if (r.has(preset_key))
+        r.error(key_quoted(r.full(preset_key)) + " cannot be combined with " + key_quoted(r.full(name)) +
+                ": give a preset or keyframes");
+    s.motion.keyframes = read_list(r, name, kKeyframeKeys, "needs at least one keyframe", "keyframe");
+  };
+  k.write = [](const Scene& s) { return list_json(s.motion.keyframes, kKeyframeKeys); };
+  k.written = [](const Scene& s) { return !s.motion.keyframes.empty(); };
+  return k;
+}
+
+Key<Scene> camera_key() {
+  Key<Scene> k{"camera", "", kAnyFinite,
+               "camera keys, moved between linearly (held before the first and after the last); without, "
+               "the camera frames the head from the side"};
+  k.type = "list of camera keys (below)";
+  k.read = [](const Reader& r, const std::string& name, Scene& s) {
+    s.render.camera = read_list(r, name, kCameraKeys, "needs at least one key (or leave it out to frame the head)",
+                                "camera key", [](const Reader& item, const CameraKey& c) {
+                                  if ((c.eye_m - c.target_m).norm() < 1e-6)
+                                    item.error(key_quoted(item.full("eye_m")) + " is on the target");
+                                });
+  };
+  k.write = [](const Scene& s) { return list_json(s.render.camera, kCameraKeys); };
+  k.written = [](const Scene& s) { return !s.render.camera.empty(); };
+  return k;
+}
+
+// The package path: a string here, made absolute against the scene's folder
+// by parse_scene and relative to the recording's folder by scene_to_json.
+Key<Scene> package_key() {
+  Key<Scene> k{"package", "", kAnyFinite, "required: the scalp_tools preprocess output folder, relative to the scene file"};
+  k.type = "string (a folder)";
+  k.read = [](const Reader& r, const std::string& name, Scene& s) {
+    const json& v = r.at(name);
+    if (!v.is_string() || v.get<std::string>().empty())
+      r.error("\"package\" must be a non-empty string (a folder path), not " +
+              (v.is_string() ? std::string("\"\"") : describe_type(v)));
+    s.package = v.get<std::string>();
+  };
+  k.write = [](const Scene& s) { return json(s.package.string()); };
+  return k;
+}
+
+const Key<Scene> kTopKeys[] = {
+    package_key(),
+    choice<&Scene::integrator>("integrator", kIntegratorNames,
+                               "paper (semi-implicit Euler), verlet, implicit_euler, xpbd, ftl "
+                               "(follow-the-leader): sim/physics/integrators.h"),
+    key<&Scene::threads>("threads", "", closed(0, 1024),
+                         "strands stepped in parallel (0: every core); the frames do not depend on it"),
+};
+
+const Key<Scene> kHairKeys[] = {
+    key<&Scene::hair, &GrowParams::strands>("strands", "", closed(1, 1e6),
+                                            "base skeletons, one per root of a seeded shuffle of the package's"),
+    key<&Scene::hair, &GrowParams::masses>("masses", "", closed(2, 1e4), "masses per skeleton (the paper's 80)"),
+    key<&Scene::hair, &GrowParams::length_m>("length_m", "m", kPositive, "rest length of a skeleton"),
+    key<&Scene::hair, &GrowParams::strand_mass_kg>("strand_mass_kg", "kg", kPositive, "total mass of a skeleton"),
+    key<&Scene::physics, &HairPhysics::stiffness_n_per_m>("stiffness_n_per_m", "N/m", kPositive,
+                                                          "Hooke spring between consecutive masses"),
+    key<&Scene::physics, &HairPhysics::spring_damping_n_s_per_m>("spring_damping_n_s_per_m", "N s/m", kNonNegative,
+                                                                 "along each spring, on the relative velocity"),
+    key<&Scene::physics, &HairPhysics::bending_n_per_m>("bending_n_per_m", "N/m", kNonNegative,
+                                                        "spring between masses i and i + 2 (0: the paper's, none)"),
+    choice<&Scene::representation>("representation", kRepresentationNames,
+                                   "strands: a skeleton per root; clusters: three per root (the paper's cylinders)"),
+    key<&Scene::hair, &GrowParams::seed>("seed", "", kAnyFinite, "every random choice in growing the hair"),
+};
+
+const Key<Scene> kMotionKeys[] = {
+    only_for_presets(choice<&Scene::motion, &MotionSpec::preset>(
+        "preset", kMotionPresetNames, "none; shake (no), nod (yes) or turn: a sine about one axis")),
+    only_for_presets(key<&Scene::motion, &MotionSpec::amplitude_deg>("amplitude_deg", "deg", closed(0, 180),
+                                                                     "the preset's amplitude")),
+    only_for_presets(key<&Scene::motion, &MotionSpec::frequency_hz>("frequency_hz", "Hz", left_open(0, 100),
+                                                                    "the preset's frequency")),
+    keyframes_key(),
+};
+
+const Key<Scene> kWindKeys[] = {
+    key<&Scene::physics, &HairPhysics::wind_mps>("velocity_mps", "m/s", kAnyFinite,
+                                                 "the air's velocity, world frame (air friction acts on v - wind)"),
+};
+
+const Key<Scene> kTimeKeys[] = {
+    key<&Scene::time, &TimeSpec::frame_s>("frame_s", "s", left_open(0, 1), "one output frame"),
+    key<&Scene::time, &TimeSpec::substeps>("substeps", "", closed(1, 1e4), "integration steps per frame"),
+    key<&Scene::time, &TimeSpec::duration_s>("duration_s", "s", left_open(0, 3600), "the run's length"),
+};
+
+const Key<Scene> kForcesKeys[] = {
+    key<&Scene::physics, &HairPhysics::gravity_mps2>("gravity_mps2", "m/s2", closed(0, 100), "along the world's -Y"),
+    key<&Scene::physics, &HairPhysics::air_friction_n_s_per_m>("air_friction_n_s_per_m", "N s/m", kNonNegative,
+                                                               "F = -c (v - wind)"),
+    key<&Scene::physics, &HairPhysics::scalp_friction_n_s_per_m>(
+        "scalp_friction_n_s_per_m", "N s/m", kNonNegative, "the paper's response: along the velocity before contact"),
+    key<&Scene::physics, &HairPhysics::scalp_absorption_n_s_per_m>(
+        "scalp_absorption_n_s_per_m", "N s/m", kNonNegative, "the paper's response: along the velocity before contact"),
+    key<&Scene::physics, &HairPhysics::scalp_repulsion_n_s_per_m>(
+        "scalp_repulsion_n_s_per_m", "N s/m", kNonNegative, "the paper's response: against the velocity before contact"),
+    choice<&Scene::contact>("contact", kContactModelNames,
+                            "paper (its three forces) or projection (onto the surface, Coulomb friction)"),
+    key<&Scene::physics, &HairPhysics::coulomb_mu>("coulomb_mu", "", kNonNegative, "the projection's friction"),
+};
+
+const Key<Scene> kCollisionKeys[] = {
+    choice<&Scene::collision, &CollisionSpec::scalp>("scalp", kScalpCollisionNames,
+                                                     "mass against head: sim/physics/scalp_contact.h"),
+    choice<&Scene::collision, &CollisionSpec::surface>("surface", kCollisionSurfaceNames,
+                                                       "what the masses collide with: the whole head, or the scalp "
+                                                       "only (the paper's)"),
+    choice<&Scene::collision, &CollisionSpec::hair>("hair", kHairCollisionNames,
+                                                    "hair against hair: the paper's pairs, its strand boxes, or a "
+                                                    "uniform grid"),
+    key<&Scene::collision, &CollisionSpec::hair_tolerance_m>("hair_tolerance_m", "m", kPositive,
+                                                             "masses closer than this are in contact"),
+    key<&Scene::shell, &ShellParams::thickness_m>("shell_thickness_m", "m", kPositive,
+                                                  "how far behind the surface still counts as on it"),
+};
+
+const Key<Scene> kOutputsKeys[] = {
+    key<&Scene::outputs, &OutputsSpec::frames_every>("frames_every", "", closed(1, 1e6),
+                                                     "record every n-th frame in frames.bin"),
+    key<&Scene::outputs, &OutputsSpec::render_frames>("render_frames", "", closed(0, std::numeric_limits<int>::max()),
+                                                      "frames to render as frame_NNNN.png (0 .. the last frame)"),
+    key<&Scene::outputs, &OutputsSpec::render_size_px>("render_size_px", "px", closed(16, 8192), "width, height"),
+};
+
+const Key<Scene> kRenderKeys[] = {
+    choice<&Scene::render, &RenderSpec::level>("level", kLevelChoiceNames,
+                                               "by camera distance, by a cluster's projected width, or one level"),
+    key<&Scene::render, &RenderSpec::thresholds, &LevelThresholds::clusters_from_m>(
+        "clusters_from_m", "m", kPositive, "by_distance: clusters from this camera distance to a segment's root"),
+    key<&Scene::render, &RenderSpec::thresholds, &LevelThresholds::strips_from_m>(
+        "strips_from_m", "m", kPositive, "by_distance: strips from here (more than clusters_from_m)"),
+    key<&Scene::render, &RenderSpec::thresholds, &LevelThresholds::strands_from_px>(
+        "strands_from_px", "px", kPositive, "by_width: strands while a cluster is this wide on screen"),
+    key<&Scene::render, &RenderSpec::thresholds, &LevelThresholds::clusters_from_px>(
+        "clusters_from_px", "px", kPositive, "by_width: clusters down to this width (less than strands_from_px), strips below"),
+    key<&Scene::render, &RenderSpec::thresholds, &LevelThresholds::hysteresis>(
+        "hysteresis", "", right_open(0, 0.5), "a level is left when its threshold is passed by this fraction"),
+    key<&Scene::render, &RenderSpec::kajiya_kay>("kajiya_kay", "", kAnyFinite, "the strands' highlight"),
+    key<&Scene::render, &RenderSpec::fov_deg>("fov_deg", "deg", open(1, 150), "vertical field of view"),
+    camera_key(),
+};
+
+// Checks across keys of a section, after its keys are read.
+void check_render(const Reader& r, const Scene& s) {
+  const LevelThresholds& t = s.render.thresholds;
+  if (t.strips_from_m <= t.clusters_from_m)
+    r.error(key_quoted(r.full("strips_from_m")) + " = " + show(t.strips_from_m) + " must be more than " +
+            key_quoted(r.full("clusters_from_m")) + " = " + show(t.clusters_from_m));
+  if (t.clusters_from_px >= t.strands_from_px)
+    r.error(key_quoted(r.full("clusters_from_px")) + " = " + show(t.clusters_from_px) + " must be less than " +
+            key_quoted(r.full("strands_from_px")) + " = " + show(t.strands_from_px));
+}
+
+// A render frame past the run's end would be skipped without a word.
+void check_outputs(const Reader& r, const Scene& s) {
+  const int frames = scene_frames(s);
+  const std::vector<int>& render = s.outputs.render_frames;
+  for (std::size_t i = 0; i < render.size(); ++i)
+    if (render[i] > frames)
+      r.error(key_quoted(r.full("render_frames[" + std::to_string(i) + "]")) + " = " + std::to_string(render[i]) +
+              " is past the run's last frame, " + std::to_string(frames) + " (time.duration_s / time.frame_s)");
+}
+
+struct SectionTable {
+  std::string_view name;
+  std::span<const Key<Scene>> keys;
+  std::string_view doc;
+  void (*check)(const Reader&, const Scene&) = nullptr;
+};
+
+const SectionTable kSections[] = {
+    {"hair", kHairKeys, "The base skeletons: how many, their masses and springs."},
+    {"motion", kMotionKeys, "The head's motion: a preset, or keyframes."},
+    {"wind", kWindKeys, "The air."},
+    {"time", kTimeKeys, "Frames and integration steps."},
+    {"forces", kForcesKeys, "Gravity, air friction and the response to a scalp contact."},
+    {"collision", kCollisionKeys, "What collides with what, and how it is found."},
+    {"outputs", kOutputsKeys, "What the run writes: frames.bin, frames.json, scene.json and renders."},
+    {"render", kRenderKeys, "How renders and the viewer draw the hair: its level of detail, highlight and camera.",
+     check_render},
+};
+
+std::vector<std::string_view> top_names() {
+  std::vector<std::string_view> names = names_of<Scene>(kTopKeys);
+  for (const SectionTable& s : kSections) names.push_back(s.name);
+  return names;
+}
+
+const std::string_view kTableHead = "| key | type | unit | range | default | meaning |\n|---|---|---|---|---|---|\n";
 
 }  // namespace
 
 Scene parse_scene(const json& j, const std::filesystem::path& base_dir, const std::string& file_label) {
-  const Section top(file_label, j, "",
-                    {"package", "hair", "motion", "wind", "time", "integrator", "forces", "collision", "outputs",
-                     "render", "threads"});
-  Scene scene;
+  const Reader top(file_label, j, "");
+  top.check_known(top_names());
   if (!top.has("package")) top.error("missing required key \"package\" (the scalp_tools preprocess output folder)");
-  const json& package = top.at("package");
-  if (!package.is_string() || package.get<std::string>().empty())
-    top.error("\"package\" must be a non-empty string (a folder path), not " +
-              (package.is_string() ? std::string("\"\"") : describe_type(package)));
+  Scene scene;
+  read_keys<Scene>(top, kTopKeys, scene);
   // base_dir / an absolute path is that path, so a recorded scene reads back the same.
-  scene.package = std::filesystem::absolute(base_dir / package.get<std::string>()).lexically_normal();
-
-  read_hair(top, scene.hair);
-  read_motion(top, scene.motion);
-  top.section("wind", {"velocity_mps"}).read("velocity_mps", scene.wind.velocity_mps);
-  const Section time = top.section("time", {"frame_s", "substeps", "duration_s"});
-  time.read("frame_s", scene.time.frame_s, left_open(0.0, 1.0));
-  time.read("substeps", scene.time.substeps, IntRange{1, 10'000});
-  time.read("duration_s", scene.time.duration_s, left_open(0.0, 3600.0));
-  top.read("integrator", scene.integrator, kAllIntegrators, integrator_label);
-  read_forces(top, scene.forces);
-  const Section collision = top.section("collision", {"scalp", "surface", "hair", "hair_tolerance_m", "shell_thickness_m"});
-  collision.read("scalp", scene.collision.scalp, kAllScalpCollisions, scalp_collision_name);
-  collision.read("surface", scene.collision.surface, kAllCollisionSurfaces, collision_surface_name);
-  collision.read("hair", scene.collision.hair, kAllHairCollisions, hair_collision_name);
-  collision.read("hair_tolerance_m", scene.collision.hair_tolerance_m, kPositive);
-  collision.read("shell_thickness_m", scene.collision.shell_thickness_m, kPositive);
-  read_outputs(top, scene.outputs);
-  // A render frame past the run's end would be skipped without a word.
-  const int frames = scene_frames(scene);
-  for (size_t i = 0; i < scene.outputs.render_frames.size(); ++i)
-    if (scene.outputs.render_frames[i] > frames)
-      top.error("\"outputs.render_frames[" + std::to_string(i) + "]\" = " +
-                std::to_string(scene.outputs.render_frames[i]) + " is past the run's last frame, " +
-                std::to_string(frames) + " (time.duration_s / time.frame_s)");
-  read_render(top, scene.render);
-  top.read("threads", scene.threads, IntRange{0, 1024});
+  scene.package = std::filesystem::absolute(base_dir / scene.package).lexically_normal();
+  for (const SectionTable& s : kSections) {
+    const Reader section = top.child(std::string(s.name));
+    section.check_known(names_of(s.keys));
+    read_keys(section, s.keys, scene);
+    if (s.check) s.check(section, scene);
+  }
+  check_outputs(top.child("outputs"), scene);
   return scene;
 }
 
-int scene_threads(const Scene& s) {
-  return resolve_threads(s.threads);
-}
+int scene_threads(const Scene& s) { return resolve_threads(s.threads); }
 
 int scene_frames(const Scene& s) { return std::max(1, int(std::lround(s.time.duration_s / s.time.frame_s))); }
 
@@ -463,48 +382,29 @@ Scene read_scene(const std::filesystem::path& file) {
 }
 
 json scene_to_json(const Scene& s, const std::filesystem::path& written_in) {
-  const HairSpec& h = s.hair;
-  const ForcesSpec& f = s.forces;
-  const CollisionSpec& c = s.collision;
-  return {
-      {"package", written_in.empty()
-                      ? s.package.string()
-                      : s.package.lexically_relative(std::filesystem::absolute(written_in).lexically_normal()).string()},
-      {"hair",
-       {{"strands", h.strands},
-        {"masses", h.masses},
-        {"length_m", h.length_m},
-        {"strand_mass_kg", h.strand_mass_kg},
-        {"stiffness_n_per_m", h.stiffness_n_per_m},
-        {"spring_damping_n_s_per_m", h.spring_damping_n_s_per_m},
-        {"bending_n_per_m", h.bending_n_per_m},
-        {"representation", representation_name(h.representation)},
-        {"seed", h.seed}}},
-      {"motion", motion_json(s.motion)},
-      {"wind", {{"velocity_mps", vec3_json(s.wind.velocity_mps)}}},
-      {"time", {{"frame_s", s.time.frame_s}, {"substeps", s.time.substeps}, {"duration_s", s.time.duration_s}}},
-      {"integrator", integrator_label(s.integrator)},
-      {"forces",
-       {{"gravity_mps2", f.gravity_mps2},
-        {"air_friction_n_s_per_m", f.air_friction_n_s_per_m},
-        {"scalp_friction_n_s_per_m", f.scalp_friction_n_s_per_m},
-        {"scalp_absorption_n_s_per_m", f.scalp_absorption_n_s_per_m},
-        {"scalp_repulsion_n_s_per_m", f.scalp_repulsion_n_s_per_m},
-        {"contact", contact_model_name(f.contact)},
-        {"coulomb_mu", f.coulomb_mu}}},
-      {"collision",
-       {{"scalp", scalp_collision_name(c.scalp)},
-        {"surface", collision_surface_name(c.surface)},
-        {"hair", hair_collision_name(c.hair)},
-        {"hair_tolerance_m", c.hair_tolerance_m},
-        {"shell_thickness_m", c.shell_thickness_m}}},
-      {"outputs",
-       {{"frames_every", s.outputs.frames_every},
-        {"render_frames", s.outputs.render_frames},
-        {"render_size", s.outputs.render_size}}},
-      {"render", render_json(s.render)},
-      {"threads", s.threads},
-  };
+  json out = write_keys<Scene>(kTopKeys, s);
+  if (!written_in.empty())
+    out["package"] = s.package.lexically_relative(std::filesystem::absolute(written_in).lexically_normal()).string();
+  for (const SectionTable& t : kSections) out[std::string(t.name)] = write_keys(t.keys, s);
+  return out;
+}
+
+std::string scene_format_markdown() {
+  const Scene defaults;
+  std::string out =
+      "# The scene format\n\n"
+      "A scene is one JSON object (`hairsim run --scene FILE`). Every key is optional except `package`; an unknown\n"
+      "key, a value of the wrong type or out of its range is an error naming the key's full path. Each key\n"
+      "carries its unit in its name. Written by `hairsim scene-format` from the tables that read and write\n"
+      "scenes (sim/scene/scene.cpp).\n\n"
+      "## Top level\n\n" +
+      std::string(kTableHead) + document_keys<Scene>(kTopKeys, defaults);
+  for (const SectionTable& t : kSections)
+    out += "\n## " + std::string(t.name) + "\n\n" + std::string(t.doc) + "\n\n" + std::string(kTableHead) +
+           document_keys(t.keys, defaults);
+  out += "\n## motion.keyframes[i]\n\n" + std::string(kTableHead) + document_keys<Keyframe>(kKeyframeKeys, Keyframe{});
+  out += "\n## render.camera[i]\n\n" + std::string(kTableHead) + document_keys<CameraKey>(kCameraKeys, CameraKey{});
+  return out;
 }
 
 }  // namespace hairlod

@@ -18,7 +18,9 @@
 #include <string_view>
 #include <vector>
 
+#include "sim/lod/lod_select.h"
 #include "sim/physics/integrators.h"
+#include "sim/scene/grow_skeletons.h"
 
 namespace hairlod {
 
@@ -57,19 +59,6 @@ std::optional<ContactModel> parse_contact_model(std::string_view text);
 std::optional<ScalpCollision> parse_scalp_collision(std::string_view text);
 std::optional<HairCollision> parse_hair_collision(std::string_view text);
 
-struct HairSpec {
-  int strands = 100;                      // 1 .. 1e6 base skeletons
-  int masses = 80;                        // 2 .. 10000 per skeleton (the paper's 80)
-  double length_m = 0.25;                 // > 0, rest length of a skeleton
-  double strand_mass_kg = 0.001;          // > 0, total mass of a skeleton
-  double stiffness_n_per_m = 500.0;       // > 0, spring stiffness between masses
-  double spring_damping_n_s_per_m = 0.0;  // >= 0
-  double bending_n_per_m = 0.0;               // >= 0
-  Representation representation = Representation::strands;
-  std::uint64_t seed = 1;                 // for every random choice in growing the hair
-  bool operator==(const HairSpec&) const = default;
-};
-
 // One pose of the head: rotation_deg is XYZ Euler angles in degrees applied
 // as R = Rz * Ry * Rx (x first), about the head frame's origin.
 struct Keyframe {
@@ -90,27 +79,11 @@ struct MotionSpec {
   bool operator==(const MotionSpec&) const = default;
 };
 
-struct WindSpec {
-  Eigen::Vector3d velocity_mps = Eigen::Vector3d::Zero();  // world frame
-  bool operator==(const WindSpec&) const = default;
-};
-
 struct TimeSpec {
   double frame_s = 1.0 / 30.0;  // (0, 1], one output frame
   int substeps = 1;             // 1 .. 10000 integration steps per frame
   double duration_s = 3.0;      // (0, 3600]
   bool operator==(const TimeSpec&) const = default;
-};
-
-struct ForcesSpec {
-  double gravity_mps2 = 9.81;             // 0 .. 100, along the world's -Y
-  double air_friction_n_s_per_m = 1e-5;   // >= 0
-  double scalp_friction_n_s_per_m = 0;          // >= 0
-  double scalp_absorption_n_s_per_m = 0;        // >= 0
-  double scalp_repulsion_n_s_per_m = 0;         // >= 0
-  ContactModel contact = ContactModel::paper;
-  double coulomb_mu = 0.3;                // >= 0
-  bool operator==(const ForcesSpec&) const = default;
 };
 
 // What the masses collide with: the whole head mesh, or only the scalp patch
@@ -123,15 +96,14 @@ struct CollisionSpec {
   ScalpCollision scalp = ScalpCollision::none;
   CollisionSurface surface = CollisionSurface::head;
   HairCollision hair = HairCollision::none;
-  double hair_tolerance_m = 0.002;   // > 0
-  double shell_thickness_m = 0.002;  // > 0
+  double hair_tolerance_m = 0.002;  // > 0
   bool operator==(const CollisionSpec&) const = default;
 };
 
 struct OutputsSpec {
   int frames_every = 1;                    // 1 .. 1e6: record every n-th frame
   std::vector<int> render_frames;          // frame indices (>= 0) to render as PNG
-  std::array<int, 2> render_size{480, 480};  // width, height, each 16 .. 8192
+  std::array<int, 2> render_size_px{480, 480};  // width, height, each 16 .. 8192
   bool operator==(const OutputsSpec&) const = default;
 };
 
@@ -154,26 +126,30 @@ struct CameraKey {
 
 struct RenderSpec {
   LevelChoice level = LevelChoice::by_distance;
-  double clusters_from_m = 1.5;  // > 0: camera to a segment's root
-  double strips_from_m = 4.0;    // > clusters_from_m
-  double strands_from_px = 24;   // by_width: strands while a cluster is this wide on screen
-  double clusters_from_px = 4;   // < strands_from_px; strips below
-  double hysteresis = 0.1;       // [0, 0.5)
+  LevelThresholds thresholds;
   bool kajiya_kay = true;
   double fov_deg = 30.0;         // (1, 150)
   std::vector<CameraKey> camera;  // sorted strictly by t_s
   bool operator==(const RenderSpec&) const = default;
 };
 
+// The sections hold the kernels' own parameter structs; the file's keys map
+// onto them (scene.cpp's tables, documented by scene_format_markdown):
+//   hair       GrowParams, representation, the springs of HairPhysics
+//   wind       HairPhysics::wind_mps
+//   forces     gravity, friction and the scalp response of HairPhysics, contact
+//   collision  CollisionSpec, ShellParams::thickness_m
 struct Scene {
   std::filesystem::path package;  // absolute: a scalp_tools preprocess output folder
-  HairSpec hair;
+  GrowParams hair;
+  Representation representation = Representation::strands;
+  HairPhysics physics;
   MotionSpec motion;
-  WindSpec wind;
   TimeSpec time;
   Integrator integrator = Integrator::paper;
-  ForcesSpec forces;
+  ContactModel contact = ContactModel::paper;
   CollisionSpec collision;
+  ShellParams shell{0.002, 0.0001};
   OutputsSpec outputs;
   RenderSpec render;
   int threads = 0;  // 0 .. 1024 strands stepped in parallel (0: every core); the frames do not depend on it
@@ -199,5 +175,12 @@ Scene parse_scene(const nlohmann::json& j, const std::filesystem::path& base_dir
 // JSON goes to, so a recorded scene names no machine's path), or absolute when
 // that is empty: parse_scene(scene_to_json(s, dir), dir) == s.
 nlohmann::json scene_to_json(const Scene& scene, const std::filesystem::path& written_in = {});
+
+// The scene format, every key with its type, unit, range, default and
+// meaning, as Markdown: from the same tables that read and write it.
+std::string scene_format_markdown();
+
+// Skeletons per hair segment: 3 for clusters (the paper), 1 for strands.
+int skeletons_per_segment(const Scene& s);
 
 }  // namespace hairlod

@@ -10,6 +10,7 @@
 #include "sim/physics/forces.h"
 #include "sim/scene/grow_skeletons.h"
 #include "sim/scene/head_motion.h"
+#include "sim/scene/stepper.h"
 
 namespace hairlod {
 namespace {
@@ -66,10 +67,12 @@ Run simulate(const StabilityMethod& method, double dt, double k, const Stability
   HairPhysics physics;
   physics.stiffness_n_per_m = k;
   physics.air_friction_n_s_per_m = p.air_friction_n_s_per_m;
-  StepInputs in;
-  in.physics = &physics, in.dt = dt, in.xpbd_iterations = method.xpbd_iterations, in.ftl_damping = method.ftl_damping;
-  StepScratch scratch;
+  StepperSetup setup;
+  setup.integrator = method.integrator;
+  setup.in.physics = &physics, setup.in.dt = dt;
+  setup.in.xpbd_iterations = method.xpbd_iterations, setup.in.ftl_damping = method.ftl_damping;
   const MotionSpec motion = shake(p);
+  Stepper stepper(setup, [&motion](double t) { return world_from_head(motion, t); });
   Run r;
   r.steps = steps_to(p.duration_s, dt);
   std::vector<long> sample_steps;
@@ -77,10 +80,8 @@ Run simulate(const StabilityMethod& method, double dt, double k, const Stability
   const long watch_every = std::max(1L, std::lround(p.watch_s / dt));
   size_t next_sample = 0;
   for (long i = 0; i < r.steps; ++i) {
-    in.pose0 = world_from_head(motion, double(i) * dt);
-    in.pose1 = world_from_head(motion, double(i + 1) * dt);
     const auto t0 = Clock::now();
-    step(method.integrator, s, in, scratch);
+    stepper.substep(s);
     r.step_seconds += std::chrono::duration<double>(Clock::now() - t0).count();
     r.steps_run = i + 1;
     if ((i + 1) % watch_every == 0 || i + 1 == r.steps) {

@@ -7,10 +7,9 @@
 #include "core/error.h"
 #include "core/machine.h"
 
-#include "sim/physics/hair_contact.h"
-#include "sim/scene/head_motion.h"
-#include "sim/physics/integrators.h"
 #include "sim/physics/scalp_contact.h"
+#include "sim/scene/head_motion.h"
+#include "sim/scene/stepper.h"
 
 namespace hairlod {
 namespace {
@@ -46,19 +45,26 @@ Table1Row run_row(const Package& pkg, const Table1Params& prm, int workload, int
   const bool sc = collisions == 1 || collisions == 3, hc = collisions >= 2;
   GrowParams g = prm.grow;
   g.strands = workload % 2 ? 100 : 1;
-  g.skeletons_per_root = workload >= 2 ? 3 : 1;
-  g.drape_centre = drape_centre(pkg.scalp);
-  HairState s = grow_skeletons(pkg.roots, g);
+  GrowLayout layout;
+  layout.skeletons_per_root = workload >= 2 ? 3 : 1;
+  layout.drape_centre = drape_centre(pkg.scalp);
+  HairState s = grow_skeletons(pkg.roots, g, layout);
 
   const ScalpContact scalp(pkg.scalp, sc ? (paper ? ScalpMethod::paper_exhaustive : ScalpMethod::swept) : ScalpMethod::none,
                            prm.shell);
-  StepInputs in;
-  in.physics = &prm.physics;
-  in.scalp = sc ? &scalp : nullptr;
-  in.response = paper ? ContactResponse::paper : ContactResponse::projection;
+  StepperSetup setup;
+  setup.integrator = paper ? Integrator::paper : Integrator::ftl;
+  setup.in.physics = &prm.physics;
+  setup.in.scalp = sc ? &scalp : nullptr;
+  setup.in.response = paper ? ContactResponse::paper : ContactResponse::projection;
   const int substeps = paper ? paper_substeps(prm, s) : prm.fast_substeps;
-  in.dt = prm.frame_s / substeps;
+  setup.in.dt = prm.frame_s / substeps;
+  setup.substeps = substeps;
+  if (hc) setup.hair = paper ? BroadPhase::exhaustive : BroadPhase::uniform_grid;
+  setup.hair_tolerance_m = prm.hair_tolerance_m;
+  setup.hair_once_per_frame = paper;
   const MotionSpec motion = gentle_shake();
+  const PoseAt pose = [motion](double t) { return world_from_head(motion, t); };
   Table1Row row{workloads[workload], kinds[collisions], paper ? "paper" : "fast"};
   row.frames = paper ? prm.paper_frames : prm.frames;
   row.substeps = substeps;
@@ -67,33 +73,22 @@ Table1Row run_row(const Package& pkg, const Table1Params& prm, int workload, int
   const PaperFigure fig = paper_figure(workload, collisions);
   row.paper_reported_s = fig.seconds, row.paper_reported_more_than = fig.more_than;
 
-  // One frame of `state` on `threads`; its wall time in ms.
-  long long contacts = 0, pairs = 0;
-  const auto frame = [&](HairState& state, StepScratch& scratch, int threads, double t, bool count) {
-    StepInputs fin = in;
-    fin.threads = threads;
-    long long c = 0, h = 0;
-    const auto start = std::chrono::steady_clock::now();
-    if (hc && paper) h += resolve_hair_contacts(state, fin, BroadPhase::exhaustive, prm.hair_tolerance_m);  // once a frame
-    for (int k = 0; k < substeps; ++k) {
-      fin.pose0 = world_from_head(motion, t), fin.pose1 = world_from_head(motion, t + fin.dt);
-      if (hc && !paper) h += resolve_hair_contacts(state, fin, BroadPhase::uniform_grid, prm.hair_tolerance_m);
-      c += step(paper ? Integrator::paper : Integrator::ftl, state, fin, scratch).scalp_contacts;
-      t += fin.dt;
-    }
-    const double ms = 1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (count) contacts += c, pairs += h;
-    return ms;
-  };
   // Ours on one thread and on row.threads, frame after frame in turn, so
   // both meet the same machine; the two must give the same positions.
   HairState one = row.threads > 1 ? s : HairState{};
-  StepScratch scratch, scratch_one;
+  Stepper stepper(setup, pose), stepper_one(setup, pose);
+  stepper.set_threads(row.threads);
+  long long contacts = 0, pairs = 0;
   std::vector<double> ms, ms_one;
   for (int f = 0; f < row.frames; ++f) {
-    const double t = f * prm.frame_s;
-    ms.push_back(frame(s, scratch, row.threads, t, true));
-    if (row.threads > 1) ms_one.push_back(frame(one, scratch_one, 1, t, false));
+    auto start = std::chrono::steady_clock::now();
+    const FrameStats stats = stepper.frame(s);
+    ms.push_back(1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    contacts += stats.scalp_contacts, pairs += stats.hair_pairs;
+    if (row.threads == 1) continue;
+    start = std::chrono::steady_clock::now();
+    stepper_one.frame(one);
+    ms_one.push_back(1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   }
   if (row.threads > 1 && one.x != s.x)
     throw Error("bench table1: " + row.workload + " " + row.collisions + " on " + std::to_string(row.threads) +

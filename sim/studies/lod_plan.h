@@ -39,6 +39,7 @@
 #include <string>
 #include <vector>
 
+#include "gl/read_package.h"
 #include "io/write_png.h"
 #include "sim/lod/lod_select.h"
 #include "sim/scene/scene.h"
@@ -83,6 +84,7 @@ struct PlanResult {
 };
 
 // progress(message) for every stage. Throws Error for a bad request.
-PlanResult plan_levels(const PlanRequest& request, const std::function<void(const std::string&)>& progress);
+PlanResult plan_levels(const PlanRequest& request, const Package& package,
+                       const std::function<void(const std::string&)>& progress);
 
 }  // namespace hairlod

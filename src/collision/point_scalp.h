@@ -24,6 +24,7 @@ namespace hairlod {
 struct ShellParams {
   double thickness_m = 0.002;  // how far behind the surface still counts as on the plane
   double tolerance_m = 0.0;    // how far in front
+  bool operator==(const ShellParams&) const = default;
 };
 
 struct PointHit {

@@ -1,31 +1,45 @@
 #include "io/atomic_write.h"
 
-#include <fstream>
 #include <unistd.h>
 
 #include "core/error.h"
 
 namespace hairlod {
 
-void write_file_atomically(const std::filesystem::path& path, std::string_view content) {
+AtomicFile::AtomicFile(const std::filesystem::path& path) : path_(path), tmp_(path.string() + ".tmp" + std::to_string(::getpid())) {
   std::error_code ec;
   if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path(), ec);
   if (ec) fail(path, "cannot create its folder: " + ec.message());
-  const auto tmp = path.string() + ".tmp" + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out.write(content.data(), static_cast<std::streamsize>(content.size()));
-    out.close();
-    if (!out) {
-      std::filesystem::remove(tmp, ec);
-      fail(path, "cannot write");
-    }
-  }
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    fail(path, "cannot rename into place: " + ec.message());
-  }
+  out_.open(tmp_, std::ios::binary | std::ios::trunc);
+  if (!out_) fail(path, "cannot write");
+}
+
+AtomicFile::~AtomicFile() {
+  if (committed_) return;
+  out_.close();
+  std::error_code ec;
+  std::filesystem::remove(tmp_, ec);
+}
+
+void AtomicFile::write(std::string_view bytes) {
+  out_.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  if (!out_) fail(path_, "cannot write");
+  size_ += bytes.size();
+}
+
+void AtomicFile::commit() {
+  out_.close();
+  if (!out_) fail(path_, "cannot write");
+  std::error_code ec;
+  std::filesystem::rename(tmp_, path_, ec);
+  if (ec) fail(path_, "cannot rename into place: " + ec.message());
+  committed_ = true;
+}
+
+void write_file_atomically(const std::filesystem::path& path, std::string_view content) {
+  AtomicFile out(path);
+  out.write(content);
+  out.commit();
 }
 
 }  // namespace hairlod

@@ -24,6 +24,9 @@ cli_test(scalp_tools.parallel_frame 2 "perpendicular" 5 ${SCALP} inspect ${HAIRL
 cli_test(hairsim.help 0 "hairsim" 5 ${HAIRSIM} --help)
 cli_test(hairsim.version 0 "hairsim \\(hairlod\\) [0-9]" 5 ${HAIRSIM} --version)
 cli_test(hairsim.no_subcommand 2 "subcommand" 5 ${HAIRSIM})
+# docs/scene_format.md is what the scene tables document (regenerate: hairsim scene-format > docs/scene_format.md).
+add_test(NAME cli.hairsim.scene_format_is_the_docs
+         COMMAND sh -c "'$<TARGET_FILE:hairsim>' scene-format | diff -u '${PROJECT_SOURCE_DIR}/docs/scene_format.md' -")
 
 # Good inputs.
 cli_test(inspect.synthetic_head 0 "\"euler_characteristic\": 2" 10

@@ -33,7 +33,7 @@ std::vector<Switch> sweep(double from, double to, double step, HairLevel start, 
 }  // namespace
 
 TEST(LodSelect, DistanceSweepSwitchesOncePerThresholdWithHysteresis) {
-  const DistanceThresholds t;  // 1.5 m and 4 m, 10 %
+  const LevelThresholds t;  // 1.5 m and 4 m, 10 %
   const auto choose = [&](double d, HairLevel l) { return level_by_distance(d, l, t); };
   const auto out = sweep(0.5, 6.0, 0.001, HairLevel::strands, choose);
   ASSERT_EQ(out.size(), 2u);
@@ -64,7 +64,7 @@ TEST(LodSelect, CameraJitteringOnAThresholdDoesNotFlicker) {
       EXPECT_EQ(changes, 0) << "threshold " << threshold << " from " << hair_level_name(start);
     }
   // Without hysteresis the same camera flickers: the test can tell.
-  DistanceThresholds none;
+  LevelThresholds none;
   none.hysteresis = 0;
   HairLevel l = HairLevel::strands;
   int changes = 0;
@@ -79,7 +79,7 @@ TEST(LodSelect, CameraJitteringOnAThresholdDoesNotFlicker) {
 TEST(LodSelect, ProjectedWidthAndLevelByWidth) {
   EXPECT_NEAR(projected_width_px(1.0, 1.0, M_PI / 2, 1000), 500.0, 1e-9);  // tan 45 = 1
   EXPECT_NEAR(projected_width_px(0.01, 2.0, M_PI / 3, 1080), 0.01 * 1080 / (4 * std::tan(M_PI / 6)), 1e-9);
-  const WidthThresholds t;  // 24 px and 4 px, 10 %
+  const LevelThresholds t;  // 24 px and 4 px, 10 %
   const auto choose = [&](double px, HairLevel l) { return level_by_width(px, l, t); };
   const auto shrinking = sweep(100, 1, -0.01, HairLevel::strands, choose);
   ASSERT_EQ(shrinking.size(), 2u);

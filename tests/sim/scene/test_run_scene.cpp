@@ -36,7 +36,7 @@ Scene violent_shake() {
   sc.motion.amplitude_deg = 60, sc.motion.frequency_hz = 3;  // peak 11 rad/s: the crown moves at 1.2 m/s
   sc.time.substeps = 2, sc.time.duration_s = 1.5;
   sc.integrator = Integrator::ftl;
-  sc.forces.contact = ContactResponse::projection;
+  sc.contact = ContactResponse::projection;
   sc.collision.scalp = ScalpMethod::swept;
   sc.collision.hair = HairCollision::uniform_grid;
   return sc;
@@ -46,14 +46,17 @@ Scene violent_shake() {
 
 TEST(RunScene, ViolentShakeLeavesNoMassInsideTheHeadUnderTheScalp) {
   ASSERT_TRUE(test::have(test::synthetic_head_obj()));
-  const RunResult r = run_scene(violent_shake(), nullptr);
+  const Scene sc = violent_shake();
+  const Package package = read_package(sc.package);
+  RunSummary r;
+  const std::vector<RunFrame> kept = run_scene_frames(sc, package, &r);
   const SyntheticHeadParams head;
   const HeadLandmarks landmarks = synthetic_head_landmarks(head);
   // The package is in the synthetic head's own frame (the referee's).
-  for (const auto& v : r.package.head.vertices) ASSERT_LT(std::abs(synthetic_head_radial_gap(head, v)), 1e-6);
+  for (const auto& v : package.head.vertices) ASSERT_LT(std::abs(synthetic_head_radial_gap(head, v)), 1e-6);
   long long checked = 0, inside = 0;
   double deepest = 0;
-  for (const RunFrame& f : r.kept)
+  for (const RunFrame& f : kept)
     for (size_t i = 0; i < f.positions.size(); ++i) {
       if (i % size_t(r.masses_per_strand) == 0) continue;  // roots sit on the scalp
       const Eigen::Vector3d p = f.pose.inverse() * f.positions[i].cast<double>();
@@ -65,7 +68,7 @@ TEST(RunScene, ViolentShakeLeavesNoMassInsideTheHeadUnderTheScalp) {
       if (gap < -1e-4) ++inside;
       deepest = std::min(deepest, gap);
     }
-  std::printf("%d frames, %lld masses over the scalp checked, %lld inside (deepest %.3f mm)\n", int(r.kept.size()),
+  std::printf("%d frames, %lld masses over the scalp checked, %lld inside (deepest %.3f mm)\n", int(kept.size()),
               checked, inside, deepest * 1e3);
   EXPECT_GT(checked, 100000);
   EXPECT_EQ(inside, 0);
@@ -77,19 +80,20 @@ TEST(RunScene, SameSceneGivesBitIdenticalFramesOnAnyNumberOfThreads) {
   Scene sc = violent_shake();
   sc.time.duration_s = 0.3;
   sc.threads = 1;
-  const RunResult a = run_scene(sc, nullptr), b = run_scene(sc, nullptr);
+  const Package package = read_package(sc.package);
+  const std::vector<RunFrame> a = run_scene_frames(sc, package), b = run_scene_frames(sc, package);
   sc.threads = 2;
-  const RunResult two = run_scene(sc, nullptr);
+  const std::vector<RunFrame> two = run_scene_frames(sc, package);
   sc.threads = 5;  // more threads than this machine's cores
-  const RunResult five = run_scene(sc, nullptr);
-  for (const RunResult* r : {&b, &two, &five}) {
-    ASSERT_EQ(a.kept.size(), r->kept.size());
+  const std::vector<RunFrame> five = run_scene_frames(sc, package);
+  for (const std::vector<RunFrame>* r : {&b, &two, &five}) {
+    ASSERT_EQ(a.size(), r->size());
     long long contacts = 0;
-    for (size_t k = 0; k < a.kept.size(); ++k) {
-      EXPECT_EQ(a.kept[k].positions, r->kept[k].positions) << "frame " << k;
-      EXPECT_EQ(a.kept[k].scalp_contacts, r->kept[k].scalp_contacts) << "frame " << k;
-      EXPECT_EQ(a.kept[k].hair_pairs, r->kept[k].hair_pairs) << "frame " << k;
-      contacts += a.kept[k].scalp_contacts;
+    for (size_t k = 0; k < a.size(); ++k) {
+      EXPECT_EQ(a[k].positions, (*r)[k].positions) << "frame " << k;
+      EXPECT_EQ(a[k].scalp_contacts, (*r)[k].scalp_contacts) << "frame " << k;
+      EXPECT_EQ(a[k].hair_pairs, (*r)[k].hair_pairs) << "frame " << k;
+      contacts += a[k].scalp_contacts;
     }
     EXPECT_GT(contacts, 0) << "the scene must touch the head";
   }

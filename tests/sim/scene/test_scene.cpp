@@ -30,15 +30,17 @@ std::string error_of(const json& j) {
 Scene unusual_scene() {
   Scene s;
   s.package = "/data/pkg";
-  s.hair = {12, 40, 0.31, 0.0025, 750.5, 0.02, 1e-4, Representation::clusters, 9'007'199'254'740'993ULL};
+  s.hair = {12, 40, 0.31, 0.0025, 9'007'199'254'740'993ULL};
+  s.representation = Representation::clusters;
+  s.physics = {3.7, 750.5, 0.02, 1e-4, 2e-5, {1.5, 0.0, -0.25}, 0.1, 0.2, 0.3, 0.45};
   s.motion.keyframes = {{0.0, {0, 0, 0}, {0, 0, 0}}, {0.5, {10, -20, 30}, {0.01, 0.02, -0.03}}, {2.0, {0, 90, 0}, {}}};
-  s.wind.velocity_mps = {1.5, 0.0, -0.25};
   s.time = {0.01, 4, 12.5};
   s.integrator = Integrator::xpbd;
-  s.forces = {3.7, 2e-5, 0.1, 0.2, 0.3, ContactModel::projection, 0.45};
-  s.collision = {ScalpCollision::sdf_grid, CollisionSurface::scalp, HairCollision::uniform_grid, 0.001, 0.003};
+  s.contact = ContactModel::projection;
+  s.collision = {ScalpCollision::sdf_grid, CollisionSurface::scalp, HairCollision::uniform_grid, 0.001};
+  s.shell.thickness_m = 0.003;
   s.outputs = {2, {0, 10, 45}, {640, 360}};
-  s.render = {LevelChoice::by_width, 0.75, 2.5, 30.0, 6.5, 0.2, false, 45.0,
+  s.render = {LevelChoice::by_width, {0.75, 2.5, 30.0, 6.5, 0.2}, false, 45.0,
               {{0.0, {0.1, 0.2, 0.9}, {0, 0, 0}}, {1.5, {2, 1, 6}, {0, -0.05, 0}}}};
   s.threads = 3;
   return s;
@@ -55,7 +57,7 @@ TEST(Scene, OnlyThePackageGivesTheDefaultsAndAnAbsolutePackagePath) {
   EXPECT_EQ(s.hair.masses, 80);
   EXPECT_EQ(s.time.frame_s, 1.0 / 30.0);
   EXPECT_EQ(s.integrator, Integrator::paper);
-  EXPECT_EQ(s.outputs.render_size, (std::array<int, 2>{480, 480}));
+  EXPECT_EQ(s.outputs.render_size_px, (std::array<int, 2>{480, 480}));
 }
 
 TEST(Scene, AnAbsolutePackagePathIsKept) {
@@ -76,23 +78,24 @@ TEST(Scene, ReadsEveryKey) {
                "scalp_absorption_n_s_per_m": 0.2, "scalp_repulsion_n_s_per_m": 0.3, "contact": "projection", "coulomb_mu": 0.45},
     "collision": {"scalp": "paper_binary_search", "hair": "paper_strand_boxes",
                   "hair_tolerance_m": 0.001, "shell_thickness_m": 0.003},
-    "outputs": {"frames_every": 2, "render_frames": [0, 10, 45], "render_size": [640, 360]},
+    "outputs": {"frames_every": 2, "render_frames": [0, 10, 45], "render_size_px": [640, 360]},
     "threads": 3
   })");
   const Scene s = parse(j);
   EXPECT_EQ(s.package, kBase / "pkg");
-  EXPECT_EQ(s.hair, (HairSpec{12, 40, 0.31, 0.0025, 750.5, 0.02, 1e-4, Representation::clusters,
-                              9'007'199'254'740'993ULL}));
+  EXPECT_EQ(s.hair, (GrowParams{12, 40, 0.31, 0.0025, 9'007'199'254'740'993ULL}));
+  EXPECT_EQ(s.representation, Representation::clusters);
+  EXPECT_EQ(s.physics, (HairPhysics{3.7, 750.5, 0.02, 1e-4, 2e-5, {1.5, 0, -0.25}, 0.1, 0.2, 0.3, 0.45}));
   EXPECT_EQ(s.motion.preset, MotionPreset::nod);
   EXPECT_EQ(s.motion.amplitude_deg, 15.0);
   EXPECT_EQ(s.motion.frequency_hz, 0.5);
   EXPECT_TRUE(s.motion.keyframes.empty());
-  EXPECT_EQ(s.wind.velocity_mps, Eigen::Vector3d(1.5, 0, -0.25));
   EXPECT_EQ(s.time, (TimeSpec{0.01, 4, 12.5}));
   EXPECT_EQ(s.integrator, Integrator::implicit_euler);
-  EXPECT_EQ(s.forces, (ForcesSpec{3.7, 2e-5, 0.1, 0.2, 0.3, ContactModel::projection, 0.45}));
+  EXPECT_EQ(s.contact, ContactModel::projection);
   EXPECT_EQ(s.collision,
-            (CollisionSpec{ScalpCollision::paper_binary_search, CollisionSurface::head, HairCollision::paper_strand_boxes, 0.001, 0.003}));
+            (CollisionSpec{ScalpCollision::paper_binary_search, CollisionSurface::head, HairCollision::paper_strand_boxes, 0.001}));
+  EXPECT_EQ(s.shell.thickness_m, 0.003);
   EXPECT_EQ(s.outputs, (OutputsSpec{2, {0, 10, 45}, {640, 360}}));
   EXPECT_EQ(s.threads, 3);
   EXPECT_EQ(scene_threads(s), 3);
@@ -136,7 +139,7 @@ TEST(Scene, RandomScenesRoundTrip) {
   for (int i = 0; i < 200; ++i) {
     Scene s = unusual_scene();
     s.hair.length_m = 1e-3 + unit(rng);
-    s.hair.representation = pick(kAllRepresentations);
+    s.representation = pick(kAllRepresentations);
     s.hair.seed = (std::uint64_t(rng()) << 32) | rng();
     s.motion = {pick(kAllMotionPresets), 180.0 * unit(rng), 1e-3 + unit(rng), {}};
     if (i % 2) {  // keyframed: the preset fields stay at their defaults, as parse_scene leaves them
@@ -145,8 +148,8 @@ TEST(Scene, RandomScenesRoundTrip) {
     }
     s.time.frame_s = 1e-4 + 0.27 * unit(rng);  // 12.5 s: render frame 45 stays within the run
     s.integrator = pick(kAllIntegrators);
-    s.forces.contact = pick(kAllContactModels);
-    s.forces.coulomb_mu = unit(rng);
+    s.contact = pick(kAllContactModels);
+    s.physics.coulomb_mu = unit(rng);
     s.collision.scalp = pick(kAllScalpCollisions);
     s.collision.hair = pick(kAllHairCollisions);
     ASSERT_EQ(parse(json::parse(scene_to_json(s).dump())), s) << scene_to_json(s).dump();
@@ -237,8 +240,8 @@ TEST(Scene, OutOfRangeValuesGiveTheRange) {
       {{{"outputs", {{"frames_every", 0}}}}, "\"outputs.frames_every\" = 0 is outside [1, 1000000]"},
       {{{"threads", -1}}, "\"threads\" = -1 is outside [0, 1024]"},
       {{{"outputs", {{"render_frames", {0, -3}}}}}, "\"outputs.render_frames[1]\" = -3 is outside [0, 2147483647]"},
-      {{{"outputs", {{"render_size", {480, 8}}}}}, "\"outputs.render_size[1]\" = 8 is outside [16, 8192]"},
-      {{{"outputs", {{"render_size", {8193, 480}}}}}, "\"outputs.render_size[0]\" = 8193 is outside [16, 8192]"},
+      {{{"outputs", {{"render_size_px", {480, 8}}}}}, "\"outputs.render_size_px[1]\" = 8 is outside [16, 8192]"},
+      {{{"outputs", {{"render_size_px", {8193, 480}}}}}, "\"outputs.render_size_px[0]\" = 8193 is outside [16, 8192]"},
       {{{"integrator", "rk4"}}, "\"integrator\" = \"rk4\" is not one of: paper, verlet, implicit_euler, xpbd, ftl"},
       {{{"collision", {{"hair", "grid"}}}},
        "\"collision.hair\" = \"grid\" is not one of: none, paper_exhaustive, paper_strand_boxes, uniform_grid"},

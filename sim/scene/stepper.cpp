@@ -1,0 +1,35 @@
+#include "sim/scene/stepper.h"
+
+namespace hairlod {
+
+Stepper::Stepper(const StepperSetup& setup, PoseAt pose) : setup_(setup), pose_(std::move(pose)) {}
+
+int Stepper::hair_contacts(HairState& s) {
+  return setup_.hair ? resolve_hair_contacts(s, setup_.in, *setup_.hair, setup_.hair_tolerance_m) : 0;
+}
+
+FrameStats Stepper::substep(HairState& s) {
+  StepInputs& in = setup_.in;
+  in.pose0 = pose_(t_s());
+  in.pose1 = pose_(double(steps_ + 1) * in.dt);
+  FrameStats out;
+  if (!setup_.hair_once_per_frame) out.hair_pairs = hair_contacts(s);
+  out.scalp_contacts = step(setup_.integrator, s, in, scratch_).scalp_contacts;
+  ++steps_;
+  return out;
+}
+
+FrameStats Stepper::frame(HairState& s) {
+  FrameStats out;
+  if (setup_.hair_once_per_frame) {
+    setup_.in.pose0 = setup_.in.pose1 = pose_(t_s());
+    out.hair_pairs = hair_contacts(s);
+  }
+  for (int k = 0; k < setup_.substeps; ++k) {
+    const FrameStats sub = substep(s);
+    out.scalp_contacts += sub.scalp_contacts, out.hair_pairs += sub.hair_pairs;
+  }
+  return out;
+}
+
+}  // namespace hairlod

@@ -1,0 +1,56 @@
+#pragma once
+// The one place hair time advances: the run, the viewer, the guides command
+// and both studies step through a Stepper. Time is the step count times dt
+// (no sum of dt drifting); each substep moves the head from pose(t) to
+// pose(t + dt), resolves hair-hair contacts (before the integrator, so the
+// step's own constraints, follow-the-leader's lengths, have the last word,
+// as the paper's response changes the net force before it integrates), then
+// takes one step of the integrator with its scalp contacts.
+#include <functional>
+#include <optional>
+
+#include "sim/physics/hair_contact.h"
+#include "sim/physics/integrators.h"
+
+namespace hairlod {
+
+// The head's pose (head -> world) at time t_s.
+using PoseAt = std::function<Eigen::Isometry3d(double t_s)>;
+
+struct StepperSetup {
+  Integrator integrator = Integrator::ftl;
+  StepInputs in;  // physics, scalp, response, dt, threads; the poses are the stepper's
+  int substeps = 1;  // per frame
+  std::optional<BroadPhase> hair;  // hair-hair contact, none when empty
+  double hair_tolerance_m = 0.002;
+  bool hair_once_per_frame = false;  // the paper's Table 1 timing: hair-hair once a frame, before its substeps
+};
+
+struct FrameStats {
+  int scalp_contacts = 0, hair_pairs = 0;
+};
+
+class Stepper {
+ public:
+  Stepper(const StepperSetup& setup, PoseAt pose);
+
+  // One substep of dt; its hair pairs too unless hair_once_per_frame.
+  FrameStats substep(HairState& s);
+  // `substeps` substeps.
+  FrameStats frame(HairState& s);
+
+  long steps() const { return steps_; }
+  double t_s() const { return double(steps_) * setup_.in.dt; }
+  double dt() const { return setup_.in.dt; }
+  void set_threads(int threads) { setup_.in.threads = threads; }
+
+ private:
+  int hair_contacts(HairState& s);
+
+  StepperSetup setup_;
+  PoseAt pose_;
+  long steps_ = 0;
+  StepScratch scratch_;
+};
+
+}  // namespace hairlod
