@@ -142,58 +142,36 @@ Key<Scene> only_for_presets(Key<Scene> k) {
   return k;
 }
 
-Key<Scene> keyframes_key() {
-  Key<Scene> k{"keyframes", "", kAnyFinite,
-               "poses the head moves through linearly (slerp), held before the first and after the last; "
-               "instead of a preset"};
-  k.type = "list of keyframes (below)";
-  k.read = [](const Reader& r, const std::string& name, Scene& s) {
-    for (const char* preset_key : {"preset", "amplitude_deg", "frequency_hz"})
-      if (r.has(preset_key))
-        r.error(key_quoted(r.full(preset_key)) + " cannot be combined with " + key_quoted(r.full(name)) +
-                ": give a preset or keyframes");
-    s.motion.keyframes = read_list(r, name, kKeyframeKeys, "needs at least one keyframe", "keyframe");
-  };
-  k.write = [](const Scene& s) { return list_json(s.motion.keyframes, kKeyframeKeys); };
-  k.written = [](const Scene& s) { return !s.motion.keyframes.empty(); };
-  return k;
+void read_keyframes(const Reader& r, const std::string& name, Scene& s) {
+  for (const char* preset_key : {"preset", "amplitude_deg", "frequency_hz"})
+    if (r.has(preset_key))
+      r.error(key_quoted(r.full(preset_key)) + " cannot be combined with " + key_quoted(r.full(name)) +
+              ": give a preset or keyframes");
+  s.motion.keyframes = read_list(r, name, kKeyframeKeys, "needs at least one keyframe", "keyframe");
 }
 
-Key<Scene> camera_key() {
-  Key<Scene> k{"camera", "", kAnyFinite,
-               "camera keys, moved between linearly (held before the first and after the last); without, "
-               "the camera frames the head from the side"};
-  k.type = "list of camera keys (below)";
-  k.read = [](const Reader& r, const std::string& name, Scene& s) {
-    s.render.camera = read_list(r, name, kCameraKeys, "needs at least one key (or leave it out to frame the head)",
-                                "camera key", [](const Reader& item, const CameraKey& c) {
-                                  if ((c.eye_m - c.target_m).norm() < 1e-6)
-                                    item.error(key_quoted(item.full("eye_m")) + " is on the target");
-                                });
-  };
-  k.write = [](const Scene& s) { return list_json(s.render.camera, kCameraKeys); };
-  k.written = [](const Scene& s) { return !s.render.camera.empty(); };
-  return k;
+void read_camera(const Reader& r, const std::string& name, Scene& s) {
+  s.render.camera = read_list(r, name, kCameraKeys, "needs at least one key (or leave it out to frame the head)",
+                              "camera key", [](const Reader& item, const CameraKey& c) {
+                                if ((c.eye_m - c.target_m).norm() < 1e-6)
+                                  item.error(key_quoted(item.full("eye_m")) + " is on the target");
+                              });
 }
 
 // The package path: a string here, made absolute against the scene's folder
 // by parse_scene and relative to the recording's folder by scene_to_json.
-Key<Scene> package_key() {
-  Key<Scene> k{"package", "", kAnyFinite, "required: the scalp_tools preprocess output folder, relative to the scene file"};
-  k.type = "string (a folder)";
-  k.read = [](const Reader& r, const std::string& name, Scene& s) {
-    const json& v = r.at(name);
-    if (!v.is_string() || v.get<std::string>().empty())
-      r.error("\"package\" must be a non-empty string (a folder path), not " +
-              (v.is_string() ? std::string("\"\"") : describe_type(v)));
-    s.package = v.get<std::string>();
-  };
-  k.write = [](const Scene& s) { return json(s.package.string()); };
-  return k;
+void read_package_path(const Reader& r, const std::string& name, Scene& s) {
+  const json& v = r.at(name);
+  if (!v.is_string() || v.get<std::string>().empty())
+    r.error("\"package\" must be a non-empty string (a folder path), not " +
+            (v.is_string() ? std::string("\"\"") : describe_type(v)));
+  s.package = v.get<std::string>();
 }
 
 const Key<Scene> kTopKeys[] = {
-    package_key(),
+    custom<Scene>("package", "string (a folder)",
+                  "required: the scalp_tools preprocess output folder, relative to the scene file", read_package_path,
+                  [](const Scene& s) { return json(s.package.string()); }),
     choice<&Scene::integrator>("integrator", kIntegratorNames,
                                "paper (semi-implicit Euler), verlet, implicit_euler, xpbd, ftl "
                                "(follow-the-leader): sim/physics/integrators.h"),
@@ -225,7 +203,11 @@ const Key<Scene> kMotionKeys[] = {
                                                                      "the preset's amplitude")),
     only_for_presets(key<&Scene::motion, &MotionSpec::frequency_hz>("frequency_hz", "Hz", left_open(0, 100),
                                                                     "the preset's frequency")),
-    keyframes_key(),
+    custom<Scene>("keyframes", "list of keyframes (below)",
+                  "poses the head moves through linearly (slerp), held before the first and after the last; "
+                  "instead of a preset",
+                  read_keyframes, [](const Scene& s) { return list_json(s.motion.keyframes, kKeyframeKeys); },
+                  [](const Scene& s) { return !s.motion.keyframes.empty(); }),
 };
 
 const Key<Scene> kWindKeys[] = {
@@ -292,7 +274,11 @@ const Key<Scene> kRenderKeys[] = {
         "hysteresis", "", right_open(0, 0.5), "a level is left when its threshold is passed by this fraction"),
     key<&Scene::render, &RenderSpec::kajiya_kay>("kajiya_kay", "", kAnyFinite, "the strands' highlight"),
     key<&Scene::render, &RenderSpec::fov_deg>("fov_deg", "deg", open(1, 150), "vertical field of view"),
-    camera_key(),
+    custom<Scene>("camera", "list of camera keys (below)",
+                  "camera keys, moved between linearly (held before the first and after the last); without, "
+                  "the camera frames the head from the side",
+                  read_camera, [](const Scene& s) { return list_json(s.render.camera, kCameraKeys); },
+                  [](const Scene& s) { return !s.render.camera.empty(); }),
 };
 
 // Checks across keys of a section, after its keys are read.

@@ -54,7 +54,7 @@ class Reader;
 template <class Root>
 struct Key {
   std::string_view name, unit;  // the unit is spelled in the name too (length_m: "m"); "" for counts and names
-  Limits limits;
+  Limits limits = kAnyFinite;
   std::string_view doc;
   Value (*at)(Root&) = nullptr;
   std::span<const std::string_view> choices = {};  // an enum's names, indexed by its values
@@ -123,7 +123,10 @@ template <auto... Path>
 Key<typename MemberPath<Path...>::Root> key(std::string_view name, std::string_view unit, Limits limits,
                                             std::string_view doc) {
   using P = MemberPath<Path...>;
-  return {name, unit, limits, doc, [](typename P::Root& r) -> Value { return &P::in(r); }};
+  Key<typename P::Root> k;
+  k.name = name, k.unit = unit, k.limits = limits, k.doc = doc;
+  k.at = [](typename P::Root& r) -> Value { return &P::in(r); };
+  return k;
 }
 
 // A row for an enum member; `names` indexed by the enum's values.
@@ -133,12 +136,24 @@ Key<typename MemberPath<Path...>::Root> choice(std::string_view name, std::span<
   using P = MemberPath<Path...>;
   using E = std::remove_reference_t<decltype(P::in(std::declval<typename P::Root&>()))>;
   static_assert(std::is_enum_v<E>);
-  Key<typename P::Root> k{name, "", kAnyFinite, doc};
+  Key<typename P::Root> k;
+  k.name = name, k.doc = doc;
   k.at = [](typename P::Root& r) -> Value {
     return EnumValue{&P::in(r), [](const void* p) { return int(*static_cast<const E*>(p)); },
                      [](void* p, int i) { *static_cast<E*>(p) = E(i); }};
   };
   k.choices = names;
+  return k;
+}
+
+// A row with its own reader and writer (a list of objects, a path).
+template <class Root>
+Key<Root> custom(std::string_view name, std::string_view type, std::string_view doc,
+                 void (*read)(const Reader&, const std::string&, Root&), json (*write)(const Root&),
+                 bool (*written)(const Root&) = nullptr) {
+  Key<Root> k;
+  k.name = name, k.doc = doc;
+  k.read = read, k.write = write, k.type = type, k.written = written;
   return k;
 }
 
