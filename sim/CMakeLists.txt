@@ -8,7 +8,9 @@
 set(HAIRLOD_SIM_INCLUDES ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
 
 add_library(hairlod_physics STATIC
+  physics/accuracy.cpp
   physics/block_band.cpp
+  physics/contact_passes.cpp
   physics/forces.cpp
   physics/hair_contact.cpp
   physics/integrators.cpp

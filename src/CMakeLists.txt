@@ -7,6 +7,7 @@ add_library(hairlod_collision STATIC
   collision/sdf_grid.cpp
   collision/segment_box.cpp
   collision/segment_segment.cpp
+  collision/surface_crossings.cpp
   collision/swept_point_scalp.cpp
 )
 target_include_directories(hairlod_collision PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

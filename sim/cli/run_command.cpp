@@ -39,6 +39,11 @@ void show_progress(int frame, int frames) {
   }
 }
 
+json accuracy_json(const FrameAccuracy& a) {
+  return {{"max_stretch", a.max_stretch}, {"p99_stretch", a.p99_stretch}, {"beneath_surface", a.beneath},
+          {"pairs_under_tolerance", a.pairs_under_tolerance}, {"energy_j", a.energy_j}};
+}
+
 json pose_json(const Eigen::Isometry3d& p) {
   const Eigen::Quaterniond q(p.linear());
   return {{"rotation_wxyz", {q.w(), q.x(), q.y(), q.z()}},
@@ -51,7 +56,8 @@ class FramesWriter {
   explicit FramesWriter(const std::filesystem::path& dir) : bin_(dir / "frames.bin") {}
   void add(const RunFrame& f) {
     index_.push_back({{"index", f.index}, {"t_s", f.t_s}, {"offset_bytes", bin_.size()}, {"head_pose", pose_json(f.pose)},
-                      {"scalp_contacts", f.scalp_contacts}, {"hair_pairs", f.hair_pairs}});
+                      {"scalp_contacts", f.scalp_contacts}, {"hair_pairs", f.hair_pairs},
+                      {"accuracy", accuracy_json(f.accuracy)}});
     bin_.write({reinterpret_cast<const char*>(f.positions.data()), f.positions.size() * sizeof(Eigen::Vector3f)});
   }
   const json& index() const { return index_; }
@@ -141,21 +147,37 @@ void run(const RunOptions& o) {
                 " (a mass position is not finite); try a smaller time step or more substeps, or another integrator");
 
   const double render_s = renderer ? renderer->seconds() : 0.0;
+  const RunAccuracy& a = r.accuracy;
+  const double under_share = a.close_pairs_found ? double(a.pairs_under_tolerance) / double(a.close_pairs_found) : 0.0;
   const json index = {
       {"format", "frames.bin: float32 x y z per mass, masses in strand order, frames in this order"},
       {"strands", r.strands}, {"masses_per_strand", r.masses_per_strand}, {"frame_s", scene.time.frame_s},
-      {"frames_simulated", r.frames}, {"max_stretch", r.max_stretch}, {"frames", frames.index()}, {"renders", renders},
+      {"frames_simulated", r.frames}, {"frames", frames.index()}, {"renders", renders},
+      {"accuracy",
+       {{"about", "every simulated frame's end: stretch |x_{i+1} - x_i| / L - 1; masses beneath the collision surface "
+                  "(ray parity from the head's centre); mass pairs of different strands under the hair tolerance "
+                  "after the step, against the close pairs found during the substeps; energy drift from frame 0"},
+        {"max_stretch", a.max_stretch}, {"max_p99_stretch", a.p99_stretch}, {"max_beneath_surface", a.max_beneath},
+        {"frames_with_masses_beneath", a.frames_with_beneath}, {"pairs_under_tolerance", a.pairs_under_tolerance},
+        {"close_pairs_found", a.close_pairs_found}, {"under_tolerance_share", under_share},
+        {"energy_start_j", a.energy_start_j}, {"energy_end_j", a.energy_end_j},
+        {"energy_max_drift_j", a.energy_max_drift_j}}},
       {"timings_s", {{"open", open_s}, {"grow", r.timings.grow_s}, {"settle", r.timings.settle_s},
-                     {"simulate", r.timings.simulate_s}, {"render", render_s},
+                     {"simulate", r.timings.simulate_s}, {"accuracy_report", r.timings.measure_s}, {"render", render_s},
                      {"ms_per_frame", 1e3 * r.timings.simulate_s / r.frames}, {"max_frame_ms", r.timings.max_frame_ms}}},
       {"threads", scene_threads(scene)}};
   frames.commit();
   write_file_atomically(dir / "frames.json", index.dump(2) + "\n");
   write_file_atomically(dir / "scene.json", scene_to_json(scene, dir).dump(2) + "\n");
   std::fprintf(stderr, "hairsim run: %d strands x %d masses, %d frames in %.2f s on %d threads (%.3f ms per frame, "
-               "max %.3f), max stretch %.2f %%, %zu renders; wrote %s\n", r.strands, r.masses_per_strand, r.frames,
+               "max %.3f), %zu renders; wrote %s\n", r.strands, r.masses_per_strand, r.frames,
                r.timings.simulate_s, scene_threads(scene), 1e3 * r.timings.simulate_s / r.frames, r.timings.max_frame_ms,
-               100 * r.max_stretch, renders.size(), o.out.c_str());
+               renders.size(), o.out.c_str());
+  std::fprintf(stderr, "hairsim run: accuracy: max stretch %.2f %% (p99 %.2f %%), at most %d masses beneath the %s "
+               "(%lld frames with any), %lld of %lld close pairs left under tolerance (%.2f %%), energy drift %.3g J\n",
+               100 * a.max_stretch, 100 * a.p99_stretch, a.max_beneath,
+               std::string(collision_surface_name(scene.collision.surface)).c_str(), a.frames_with_beneath,
+               a.pairs_under_tolerance, a.close_pairs_found, 100 * under_share, a.energy_max_drift_j);
 }
 
 }  // namespace

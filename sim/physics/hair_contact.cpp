@@ -19,7 +19,10 @@ void paper_response(HairState& s, const HairPhysics& p, const std::vector<CloseP
     if (!s.is_root(size_t(i))) s.v[size_t(i)] *= c * dt / s.mass_kg;  // zeroed, then the force for one step
 }
 
-void push_apart(HairState& s, const std::vector<ClosePair>& pairs, double tolerance_m, const StepInputs& in) {
+}  // namespace
+
+void push_apart(HairState& s, const std::vector<ClosePair>& pairs, double tolerance_m, const StepInputs& in,
+                bool velocities) {
   // Each moved mass's position before the pushes, kept for the scalp test.
   thread_local std::vector<Eigen::Vector3d> before;
   thread_local std::vector<int> moved;
@@ -32,13 +35,15 @@ void push_apart(HairState& s, const std::vector<ClosePair>& pairs, double tolera
     const Eigen::Vector3d d = s.x[j] - s.x[i];
     const double len = d.norm();
     const double wi = s.is_root(i) ? 0 : 1, wj = s.is_root(j) ? 0 : 1;
-    if (len == 0 || wi + wj == 0) continue;
+    // A contact only pushes: a pair an earlier push has already moved apart is left as it is.
+    if (len == 0 || len >= tolerance_m || wi + wj == 0) continue;
     for (const size_t k : {i, j})
       if (!s.is_root(k) && !is_moved[k]) is_moved[k] = 1, before[k] = s.x[k], moved.push_back(int(k));
     const Eigen::Vector3d u = d / len;
     const double push = (tolerance_m - len) / (wi + wj);
     s.x[i] -= wi * push * u;
     s.x[j] += wj * push * u;
+    if (!velocities) continue;
     const double closing = (s.v[j] - s.v[i]).dot(u);
     if (closing < 0) {
       s.v[i] += wi / (wi + wj) * closing * u;
@@ -59,23 +64,30 @@ void push_apart(HairState& s, const std::vector<ClosePair>& pairs, double tolera
   }
 }
 
-}  // namespace
 
-int resolve_hair_contacts(HairState& s, const StepInputs& in, BroadPhase method, double tolerance_m) {
+std::vector<ClosePair> find_close_pairs(HairState& s, BroadPhase method, double tolerance_m, int threads) {
   // The broad phase reads the positions in place: lent to its struct and back.
   StrandSet set;
   set.masses_per_strand = s.masses_per_strand;
   set.positions.swap(s.x);
   std::vector<ClosePair> pairs;
   try {
-    pairs = close_pairs(set, tolerance_m, method, nullptr, in.threads);
+    pairs = close_pairs(set, tolerance_m, method, nullptr, threads);
   } catch (...) {
     s.x.swap(set.positions);
     throw;
   }
   s.x.swap(set.positions);
+  return pairs;
+}
+
+int resolve_hair_contacts(HairState& s, const StepInputs& in, BroadPhase method, double tolerance_m,
+                          std::vector<ClosePair>* found) {
+  std::vector<ClosePair> local;
+  std::vector<ClosePair>& pairs = found ? *found : local;
+  pairs = find_close_pairs(s, method, tolerance_m, in.threads);
   if (in.response == ContactResponse::paper) paper_response(s, *in.physics, pairs, in.dt);
-  else push_apart(s, pairs, tolerance_m, in);
+  else push_apart(s, pairs, tolerance_m, in, true);
   return int(pairs.size());
 }
 

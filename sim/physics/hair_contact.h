@@ -17,7 +17,21 @@
 namespace hairlod {
 
 // Finds the pairs of the current positions by `method` and responds.
-// Returns the number of pairs.
-int resolve_hair_contacts(HairState& s, const StepInputs& in, BroadPhase method, double tolerance_m);
+// Returns the number of pairs (and the pairs, when `found` is given).
+int resolve_hair_contacts(HairState& s, const StepInputs& in, BroadPhase method, double tolerance_m,
+                          std::vector<ClosePair>* found = nullptr);
+
+// The pairs of different strands closer than tolerance_m (the positions are
+// lent to the broad phase and given back).
+std::vector<ClosePair> find_close_pairs(HairState& s, BroadPhase method, double tolerance_m, int threads);
+
+// The projection response to `pairs`, one after another: a pair still
+// closer than the tolerance is pushed apart to it along its join (half
+// each; a root does not move), and with `velocities` loses its closing
+// speed; a pair already apart is left alone (contacts push, never pull).
+// Then every moved mass whose move went through the scalp (head at
+// in.pose0) is pushed back out.
+void push_apart(HairState& s, const std::vector<ClosePair>& pairs, double tolerance_m, const StepInputs& in,
+                bool velocities);
 
 }  // namespace hairlod

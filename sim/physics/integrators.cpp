@@ -227,14 +227,15 @@ int ftl_strands(HairState& s, const StepInputs& in, StepScratch& w, int first, i
       // move met the scalp and the length is restored towards it, so the
       // chain stays at rest length; then, as the length constraint can swing
       // the mass through the surface, the segment from its parent is checked
-      // too (at the end pose) and the mass moved out along the normal by its
-      // depth.
+      // too (at the end pose) and the mass turned about its parent onto the
+      // contact plane (keep_lengths) or moved out along the normal by its depth.
       Vec3 surface, normal;
       if (!collide || !in.scalp->reached(poses, w.x_prev[i], s.x[i], surface, normal)) continue;
       ++contacts;
       put_outside(surface, normal, predicted[i]);
       s.x[i] = restore(i);
-      push_out_of_scalp(*in.scalp, end_poses, p, s.x[i - 1], s.x[i], nullptr, true);
+      if (in.keep_lengths) keep_outside_at_length(*in.scalp, end_poses, s.x[i - 1], s.rest_length_m, s.x[i]);
+      else push_out_of_scalp(*in.scalp, end_poses, p, s.x[i - 1], s.x[i], nullptr, true);
     }
   // v_i = (x_i - x_prev_i) / dt - damping * d_{i+1} / dt, d = the child's correction.
   for (int k = first; k < first + count; ++k)

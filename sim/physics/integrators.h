@@ -40,6 +40,11 @@ struct StepInputs {
   double ftl_damping = 0.9;                     // ftl's s_damping
   int xpbd_iterations = 4;                      // Gauss-Seidel sweeps per (sub)step
   int threads = 1;                              // ftl: strands in parallel (same answer for any count)
+  // ftl with the projection response: a mass whose segment from its parent
+  // went through the scalp turns about the parent onto the contact plane at
+  // rest length (keep_outside_at_length); false: it is pushed out along the
+  // normal by its depth, stretching the segment (the response before issue 19).
+  bool keep_lengths = true;
 };
 
 // What a step reports.

@@ -1,5 +1,8 @@
 #include "sim/physics/scalp_contact.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "collision/sdf_grid.h"
 #include "collision/swept_point_scalp.h"
 
@@ -104,6 +107,37 @@ bool push_out_of_scalp(const ScalpContact& scalp, const ScalpContact::StepPoses&
     *v -= t > cut ? Eigen::Vector3d((cut / t) * vt) : vt;
   }
   return true;
+}
+
+namespace {
+
+// The point of the sphere |x - parent| = L nearest x with (x - surface) . n >= skin.
+void turn_onto_plane(const Eigen::Vector3d& parent, double length_m, const Eigen::Vector3d& surface,
+                     const Eigen::Vector3d& n, Eigen::Vector3d& x) {
+  Eigen::Vector3d d = x - parent;
+  d = d.norm() > 0 ? Eigen::Vector3d(d.normalized()) : n;
+  const double lowest = std::clamp(-((parent - surface).dot(n) - kSkin_m) / length_m, -1.0, 1.0);  // least d . n
+  if (d.dot(n) >= lowest) return;
+  Eigen::Vector3d t = d - d.dot(n) * n;
+  t = t.norm() > 1e-12 ? Eigen::Vector3d(t.normalized()) : n.unitOrthogonal();
+  x = parent + length_m * (lowest * n + std::sqrt(1 - lowest * lowest) * t);
+}
+
+}  // namespace
+
+int keep_outside_at_length(const ScalpContact& scalp, const ScalpContact::StepPoses& end_poses,
+                           const Eigen::Vector3d& parent, double length_m, Eigen::Vector3d& x) {
+  Eigen::Vector3d surface, n;
+  int turns = 0;
+  while (scalp.reached(end_poses, parent, x, surface, n)) {
+    if (turns == 3) {
+      put_outside(surface, n, x, true);
+      return 2;
+    }
+    turn_onto_plane(parent, length_m, surface, n, x);
+    ++turns;
+  }
+  return turns > 0 ? 1 : 0;
 }
 
 int project_out_of_scalp(HairState& s, const std::vector<Eigen::Vector3d>& x_prev, const HairPhysics& p,

@@ -73,6 +73,17 @@ void put_outside(const Eigen::Vector3d& surface, const Eigen::Vector3d& n, Eigen
 bool push_out_of_scalp(const ScalpContact& scalp, const ScalpContact::StepPoses& poses, const HairPhysics& p,
                        const Eigen::Vector3d& x0, Eigen::Vector3d& x, Eigen::Vector3d* v, bool along_normal = false);
 
+// A mass at rest length L from its parent kept outside the surface: while
+// the segment parent -> x reaches the surface (head at its end pose), x turns
+// about the parent onto the contact's plane lifted by the skin (the point of
+// the sphere |x - parent| = L nearest x on the outer side; a plane at most L
+// below the parent), up to three times for a curved surface; if it still
+// reaches it, x is pushed out along the normal by its depth (the length
+// given up for the contact). Returns 0 when it never reached the surface, 1
+// when it was kept at length, 2 when it was pushed out.
+int keep_outside_at_length(const ScalpContact& scalp, const ScalpContact::StepPoses& end_poses,
+                           const Eigen::Vector3d& parent, double length_m, Eigen::Vector3d& x);
+
 // The projection response after a step from x_prev, for every non-root
 // mass. Returns the number of masses that touched.
 int project_out_of_scalp(HairState& s, const std::vector<Eigen::Vector3d>& x_prev, const HairPhysics& p,

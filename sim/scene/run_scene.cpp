@@ -3,7 +3,7 @@
 #include <set>
 
 #include "core/stopwatch.h"
-#include "sim/physics/forces.h"
+#include "sim/scene/grow_skeletons.h"
 #include "sim/scene/head_motion.h"
 #include "sim/scene/scene_sim.h"
 
@@ -20,16 +20,33 @@ RunSummary run_scene(const Scene& sc, const Package& package, const FrameSink& k
   const HairState& s = sim.state();
   out.strands = s.strands(), out.masses_per_strand = s.masses_per_strand;
 
+  const TriMesh& surface = sc.collision.surface == CollisionSurface::head ? package.head : package.scalp;
+  const AccuracyProbe probe(surface, drape_centre(package.scalp),
+                            sc.collision.hair == HairCollision::none ? 0.0 : sc.collision.hair_tolerance_m);
+  RunAccuracy& acc = out.accuracy;
+  const auto measure = [&]() {
+    const auto start = Clock::now();
+    const FrameAccuracy a = probe.measure(s, motion(sim.t_s()), sc.physics, scene_threads(sc));
+    out.timings.measure_s += seconds_since(start);
+    acc.max_stretch = std::max(acc.max_stretch, a.max_stretch), acc.p99_stretch = std::max(acc.p99_stretch, a.p99_stretch);
+    acc.max_beneath = std::max(acc.max_beneath, a.beneath), acc.frames_with_beneath += a.beneath > 0;
+    acc.pairs_under_tolerance += a.pairs_under_tolerance;
+    acc.energy_end_j = a.energy_j;
+    acc.energy_max_drift_j = std::max(acc.energy_max_drift_j, std::abs(a.energy_j - acc.energy_start_j));
+    return a;
+  };
   const int frames = scene_frames(sc);
   const std::set<int> renders(sc.outputs.render_frames.begin(), sc.outputs.render_frames.end());
   RunFrame f;
-  const auto emit = [&](int index, const FrameStats& stats) {
-    f.index = index, f.t_s = sim.t_s(), f.pose = motion(f.t_s);
+  const auto emit = [&](int index, const FrameStats& stats, const FrameAccuracy& a) {
+    f.index = index, f.t_s = sim.t_s(), f.pose = motion(f.t_s), f.accuracy = a;
     f.scalp_contacts = stats.scalp_contacts, f.hair_pairs = stats.hair_pairs;
     positions_as_float(s, f.positions);
     if (keep) keep(f);
   };
-  emit(0, {});
+  const FrameAccuracy first = measure();
+  acc.energy_start_j = acc.energy_end_j = first.energy_j, acc.energy_max_drift_j = 0;
+  emit(0, {}, first);
   for (int frame = 1; frame <= frames; ++frame) {
     const auto frame_start = Clock::now();
     const FrameStats stats = sim.advance();
@@ -42,8 +59,9 @@ RunSummary run_scene(const Scene& sc, const Package& package, const FrameSink& k
       out.finite = false, out.first_bad_frame = frame;
       break;
     }
-    out.max_stretch = std::max(out.max_stretch, max_stretch(s));
-    if (frame % sc.outputs.frames_every == 0 || renders.count(frame)) emit(frame, stats);
+    acc.close_pairs_found += stats.last_hair_pairs;
+    const FrameAccuracy a = measure();
+    if (frame % sc.outputs.frames_every == 0 || renders.count(frame)) emit(frame, stats, a);
     if (progress) progress(frame, frames);
   }
   return out;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "gl/read_package.h"
+#include "sim/physics/accuracy.h"
 #include "sim/scene/scene.h"
 
 namespace hairlod {
@@ -17,12 +18,25 @@ struct RunFrame {
   double t_s = 0;
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // head -> world
   std::vector<Eigen::Vector3f> positions;                  // every mass, world frame
-  int scalp_contacts = 0, hair_pairs = 0;
+  int scalp_contacts = 0, hair_pairs = 0;                  // found during the frame's substeps
+  FrameAccuracy accuracy;                                  // at the frame's end (sim/physics/accuracy.h)
+};
+
+// The run's worst frame for each accuracy figure (every simulated frame
+// measured, not only the kept ones), and the energy's drift.
+struct RunAccuracy {
+  double max_stretch = 0, p99_stretch = 0;  // the largest over the frames
+  int max_beneath = 0;                      // the most masses beneath the surface at a frame's end
+  long long frames_with_beneath = 0;
+  long long pairs_under_tolerance = 0;      // summed over the frames' ends
+  long long close_pairs_found = 0;          // by each frame's last substep, summed over the frames
+  double energy_start_j = 0, energy_end_j = 0, energy_max_drift_j = 0;  // drift: |E - E(frame 0)|
 };
 
 struct RunTimings {
   double grow_s = 0, settle_s = 0;
-  double simulate_s = 0;  // the frames' steps only (not what `keep` does with them)
+  double simulate_s = 0;  // the frames' steps only (not the accuracy report, nor what `keep` does)
+  double measure_s = 0;   // the accuracy report
   double max_frame_ms = 0;
 };
 
@@ -30,7 +44,7 @@ struct RunSummary {
   int strands = 0, masses_per_strand = 0;
   int frames = 0;           // simulated (all of the scene's unless one was not finite)
   RunTimings timings;
-  double max_stretch = 0;   // over the run
+  RunAccuracy accuracy;
   bool finite = true;
   int first_bad_frame = -1;  // the first frame with a position not finite
 };

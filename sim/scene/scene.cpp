@@ -249,6 +249,14 @@ const Key<Scene> kCollisionKeys[] = {
                                                              "masses closer than this are in contact"),
     key<&Scene::shell, &ShellParams::thickness_m>("shell_thickness_m", "m", kPositive,
                                                   "how far behind the surface still counts as on it"),
+    key<&Scene::collision, &CollisionSpec::keep_lengths>(
+        "keep_lengths", "", kAnyFinite,
+        "ftl with projection: a mass whose segment went through the scalp turns about its parent onto the "
+        "contact plane at rest length (false: pushed out along the normal, stretching the segment)"),
+    key<&Scene::collision, &CollisionSpec::contact_passes>(
+        "contact_passes", "", closed(0, 20),
+        "after each substep, rounds of hair pairs pushed apart and lengths restored from the roots with the "
+        "scalp kept outside (sim/physics/contact_passes.h); 0: none"),
 };
 
 const Key<Scene> kOutputsKeys[] = {

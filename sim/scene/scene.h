@@ -97,6 +97,8 @@ struct CollisionSpec {
   CollisionSurface surface = CollisionSurface::head;
   HairCollision hair = HairCollision::none;
   double hair_tolerance_m = 0.002;  // > 0
+  bool keep_lengths = true;         // ftl's scalp response at rest length (StepInputs::keep_lengths)
+  int contact_passes = 0;           // 0 .. 20 rounds of contacts and lengths after each substep
   bool operator==(const CollisionSpec&) const = default;
 };
 

@@ -43,6 +43,7 @@ SceneSim::SceneSim(const Scene& sc, const Package& package, PoseAt pose) : physi
     StepperSetup settle;
     settle.in.physics = &damped, settle.in.scalp = &settle_scalp, settle.in.dt = 1.0 / 120;
     settle.in.threads = scene_threads(sc);
+    settle.in.keep_lengths = sc.collision.keep_lengths;
     settle.substeps = 120;
     Stepper(settle, [start](double) { return start; }).frame(s_);
     for (auto& v : s_.v) v.setZero();
@@ -59,6 +60,8 @@ SceneSim::SceneSim(const Scene& sc, const Package& package, PoseAt pose) : physi
   run.substeps = sc.time.substeps;
   run.hair = broad_phase(sc.collision.hair);
   run.hair_tolerance_m = sc.collision.hair_tolerance_m;
+  run.in.keep_lengths = sc.collision.keep_lengths;
+  run.contact_passes = sc.collision.contact_passes;
   stepper_ = std::make_unique<Stepper>(run, std::move(pose));
 }
 

@@ -1,11 +1,14 @@
 #include "sim/scene/stepper.h"
 
+#include "sim/physics/contact_passes.h"
+
 namespace hairlod {
 
 Stepper::Stepper(const StepperSetup& setup, PoseAt pose) : setup_(setup), pose_(std::move(pose)) {}
 
 int Stepper::hair_contacts(HairState& s) {
-  return setup_.hair ? resolve_hair_contacts(s, setup_.in, *setup_.hair, setup_.hair_tolerance_m) : 0;
+  pairs_.clear();
+  return setup_.hair ? resolve_hair_contacts(s, setup_.in, *setup_.hair, setup_.hair_tolerance_m, &pairs_) : 0;
 }
 
 FrameStats Stepper::substep(HairState& s) {
@@ -15,6 +18,9 @@ FrameStats Stepper::substep(HairState& s) {
   FrameStats out;
   if (!setup_.hair_once_per_frame) out.hair_pairs = hair_contacts(s);
   out.scalp_contacts = step(setup_.integrator, s, in, scratch_).scalp_contacts;
+  if (setup_.contact_passes > 0)
+    contact_and_length_passes(s, in, pairs_, setup_.hair_tolerance_m, setup_.contact_passes);
+  out.last_hair_pairs = out.hair_pairs;
   ++steps_;
   return out;
 }
@@ -28,6 +34,7 @@ FrameStats Stepper::frame(HairState& s) {
   for (int k = 0; k < setup_.substeps; ++k) {
     const FrameStats sub = substep(s);
     out.scalp_contacts += sub.scalp_contacts, out.hair_pairs += sub.hair_pairs;
+    out.last_hair_pairs = setup_.hair_once_per_frame ? out.hair_pairs : sub.hair_pairs;
   }
   return out;
 }

@@ -5,7 +5,8 @@
 // pose(t + dt), resolves hair-hair contacts (before the integrator, so the
 // step's own constraints, follow-the-leader's lengths, have the last word,
 // as the paper's response changes the net force before it integrates), then
-// takes one step of the integrator with its scalp contacts.
+// takes one step of the integrator with its scalp contacts, and last solves
+// contacts and lengths together for `contact_passes` rounds.
 #include <functional>
 #include <optional>
 
@@ -24,10 +25,12 @@ struct StepperSetup {
   std::optional<BroadPhase> hair;  // hair-hair contact, none when empty
   double hair_tolerance_m = 0.002;
   bool hair_once_per_frame = false;  // the paper's Table 1 timing: hair-hair once a frame, before its substeps
+  int contact_passes = 0;  // after each substep: rounds of contacts and lengths solved together (contact_passes.h)
 };
 
 struct FrameStats {
-  int scalp_contacts = 0, hair_pairs = 0;
+  int scalp_contacts = 0, hair_pairs = 0;  // found before the substeps' integrator steps (not in the passes)
+  int last_hair_pairs = 0;                 // of the frame's last substep
 };
 
 class Stepper {
@@ -46,6 +49,7 @@ class Stepper {
 
  private:
   int hair_contacts(HairState& s);
+  std::vector<ClosePair> pairs_;  // the last substep's, for the passes
 
   StepperSetup setup_;
   PoseAt pose_;

@@ -37,7 +37,7 @@ Scene unusual_scene() {
   s.time = {0.01, 4, 12.5};
   s.integrator = Integrator::xpbd;
   s.contact = ContactModel::projection;
-  s.collision = {ScalpCollision::sdf_grid, CollisionSurface::scalp, HairCollision::uniform_grid, 0.001};
+  s.collision = {ScalpCollision::sdf_grid, CollisionSurface::scalp, HairCollision::uniform_grid, 0.001, false, 7};
   s.shell.thickness_m = 0.003;
   s.outputs = {2, {0, 10, 45}, {640, 360}};
   s.render = {LevelChoice::by_width, {0.75, 2.5, 30.0, 6.5, 0.2}, false, 45.0,
@@ -77,7 +77,7 @@ TEST(Scene, ReadsEveryKey) {
     "forces": {"gravity_mps2": 3.7, "air_friction_n_s_per_m": 2e-5, "scalp_friction_n_s_per_m": 0.1,
                "scalp_absorption_n_s_per_m": 0.2, "scalp_repulsion_n_s_per_m": 0.3, "contact": "projection", "coulomb_mu": 0.45},
     "collision": {"scalp": "paper_binary_search", "hair": "paper_strand_boxes",
-                  "hair_tolerance_m": 0.001, "shell_thickness_m": 0.003},
+                  "hair_tolerance_m": 0.001, "shell_thickness_m": 0.003, "keep_lengths": false, "contact_passes": 3},
     "outputs": {"frames_every": 2, "render_frames": [0, 10, 45], "render_size_px": [640, 360]},
     "threads": 3
   })");
@@ -94,7 +94,8 @@ TEST(Scene, ReadsEveryKey) {
   EXPECT_EQ(s.integrator, Integrator::implicit_euler);
   EXPECT_EQ(s.contact, ContactModel::projection);
   EXPECT_EQ(s.collision,
-            (CollisionSpec{ScalpCollision::paper_binary_search, CollisionSurface::head, HairCollision::paper_strand_boxes, 0.001}));
+            (CollisionSpec{ScalpCollision::paper_binary_search, CollisionSurface::head, HairCollision::paper_strand_boxes, 0.001,
+                           false, 3}));
   EXPECT_EQ(s.shell.thickness_m, 0.003);
   EXPECT_EQ(s.outputs, (OutputsSpec{2, {0, 10, 45}, {640, 360}}));
   EXPECT_EQ(s.threads, 3);

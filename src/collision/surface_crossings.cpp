@@ -1,0 +1,89 @@
+#include "collision/surface_crossings.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "collision/segment_triangle.h"
+
+namespace hairlod {
+
+SurfaceCrossings::SurfaceCrossings(const TriMesh& surface, double cell_m) {
+  std::vector<Eigen::AlignedBox3d> boxes;
+  Eigen::AlignedBox3d all;
+  for (const Eigen::Vector3i& f : surface.faces) {
+    const Eigen::Vector3d& a = surface.vertices[size_t(f[0])];
+    const Eigen::Vector3d& b = surface.vertices[size_t(f[1])];
+    const Eigen::Vector3d& c = surface.vertices[size_t(f[2])];
+    planes_.push_back(triangle_planes(a, b, c));
+    Eigen::AlignedBox3d box(a);
+    box.extend(b), box.extend(c);
+    boxes.push_back(box);
+    all.extend(box);
+  }
+  grid_ = build_face_grid(boxes, cell_m);
+  seen_.assign(planes_.size(), -1);
+  if (!boxes.empty()) reach_m_ = 2 * all.sizes().norm();
+}
+
+int SurfaceCrossings::crossings(const Eigen::Vector3d& p, const Eigen::Vector3d& q) const {
+  if (planes_.empty()) return 0;
+  // The segment in cell units, clipped to the grid's box.
+  const Eigen::Vector3d a = (p - grid_.origin) * grid_.inv_cell, d = (q - p) * grid_.inv_cell;
+  double t0 = 0, t1 = 1;
+  for (int k = 0; k < 3; ++k) {
+    if (d[k] == 0) {
+      if (a[k] < 0 || a[k] >= grid_.dims[k]) return 0;
+      continue;
+    }
+    double lo = (0 - a[k]) / d[k], hi = (grid_.dims[k] - a[k]) / d[k];
+    if (lo > hi) std::swap(lo, hi);
+    t0 = std::max(t0, lo), t1 = std::min(t1, hi);
+  }
+  if (t0 > t1) return 0;
+  ++query_;
+  std::vector<double> hits;
+  const Eigen::Vector3d start = a + t0 * d;
+  Eigen::Vector3i cell, step;
+  Eigen::Vector3d next, delta;
+  for (int k = 0; k < 3; ++k) {
+    cell[k] = std::clamp(int(std::floor(start[k])), 0, grid_.dims[k] - 1);
+    step[k] = d[k] > 0 ? 1 : -1;
+    delta[k] = d[k] != 0 ? std::abs(1 / d[k]) : INFINITY;
+    const double boundary = d[k] > 0 ? cell[k] + 1 : cell[k];
+    next[k] = d[k] != 0 ? (boundary - a[k]) / d[k] : INFINITY;
+  }
+  for (;;) {
+    const int c = grid_.cell(cell.x(), cell.y(), cell.z());
+    for (int i = grid_.first[size_t(c)]; i < grid_.first[size_t(c) + 1]; ++i) {
+      const int f = grid_.faces[size_t(i)];
+      if (seen_[size_t(f)] == query_) continue;
+      seen_[size_t(f)] = query_;
+      const double t = segment_triangle_contact(p, q, planes_[size_t(f)]);
+      if (t >= 0) hits.push_back(t);
+    }
+    const int k = next.x() < next.y() ? (next.x() < next.z() ? 0 : 2) : (next.y() < next.z() ? 1 : 2);
+    if (next[k] > t1) break;
+    cell[k] += step[k];
+    if (cell[k] < 0 || cell[k] >= grid_.dims[k]) break;
+    next[k] += delta[k];
+  }
+  std::sort(hits.begin(), hits.end());
+  for (size_t i = 1; i < hits.size(); ++i)
+    if (hits[i] == hits[i - 1]) return -1;
+  return int(hits.size());
+}
+
+bool SurfaceCrossings::beneath(const Eigen::Vector3d& p, const Eigen::Vector3d& centre) const {
+  Eigen::Vector3d out = p - centre;
+  if (out.norm() == 0) out = Eigen::Vector3d::UnitY();
+  out.normalize();
+  // Turned by a little more each time the ray meets an edge or a vertex.
+  for (int attempt = 0; attempt < 8; ++attempt) {
+    const Eigen::Vector3d dir = (out + 1e-3 * attempt * Eigen::Vector3d(0.577, 0.331, -0.747)).normalized();
+    const int n = crossings(p, p + reach_m_ * dir);
+    if (n >= 0) return n % 2 == 1;
+  }
+  return false;
+}
+
+}  // namespace hairlod

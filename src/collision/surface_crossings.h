@@ -1,0 +1,46 @@
+#pragma once
+// Which side of a surface a point is on, by counting the surface's faces a
+// ray crosses (parity), for the simulator's accuracy report: a mass is
+// beneath the surface when the ray from it straight away from a centre
+// inside the head crosses the surface an odd number of times. That works
+// for a closed head, for one open at the neck (the ray leaves away from the
+// centre, through the cranium or the face), and for an open patch such as
+// the scalp (a mass in the skull under the scalp crosses it once on its way
+// out; one beside the head below the hairline, none).
+//
+// Each crossing is decided by segment_triangle_contact, whose edge signs are
+// exact negatives across a shared edge (segment_triangle.h), so a ray cannot
+// slip between two faces; a ray through an edge or a vertex would meet both
+// faces at the same parameter, and is then turned slightly and cast again.
+// Faces are found by walking the cells of a uniform grid along the ray
+// (Amanatides and Woo), each face tested once.
+#include <Eigen/Geometry>
+#include <vector>
+
+#include "collision/face_grid.h"
+#include "collision/triangle_planes.h"
+#include "geometry/tri_mesh.h"
+
+namespace hairlod {
+
+class SurfaceCrossings {
+ public:
+  // cell_m: the grid's cell edge (a few mm for a head).
+  explicit SurfaceCrossings(const TriMesh& surface, double cell_m = 0.005);
+
+  // The faces the segment p -> q crosses or touches, -1 when two of them
+  // meet it at the same parameter (an edge or a vertex: ambiguous parity).
+  int crossings(const Eigen::Vector3d& p, const Eigen::Vector3d& q) const;
+
+  // Whether p is beneath the surface, seen from `centre` (inside the head).
+  bool beneath(const Eigen::Vector3d& p, const Eigen::Vector3d& centre) const;
+
+ private:
+  std::vector<TrianglePlanes> planes_;
+  FaceGrid grid_;
+  double reach_m_ = 1;  // longer than any ray inside the surface's box
+  mutable std::vector<int> seen_;  // per face: the query that last tested it (one thread at a time)
+  mutable int query_ = 0;
+};
+
+}  // namespace hairlod
