@@ -8,6 +8,7 @@ add_executable(hairlod_tests
   src/collision/test_hair_broad_phase.cpp
   src/collision/test_point_scalp.cpp
   src/collision/test_segment_segment.cpp
+  src/collision/test_surface_crossings.cpp
   src/collision/test_swept_point_scalp.cpp
   src/reference/test_fcl_ccd_referees.cpp
   src/core/test_sha256.cpp

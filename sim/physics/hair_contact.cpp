@@ -36,10 +36,11 @@ void push_apart(HairState& s, const std::vector<ClosePair>& pairs, double tolera
     const double len = d.norm();
     const double wi = s.is_root(i) ? 0 : 1, wj = s.is_root(j) ? 0 : 1;
     // A contact only pushes: a pair an earlier push has already moved apart is left as it is.
-    if (len == 0 || len >= tolerance_m || wi + wj == 0) continue;
+    if (len >= tolerance_m || wi + wj == 0) continue;
     for (const size_t k : {i, j})
       if (!s.is_root(k) && !is_moved[k]) is_moved[k] = 1, before[k] = s.x[k], moved.push_back(int(k));
-    const Eigen::Vector3d u = d / len;
+    // Two masses at one point part along X (any fixed way: they must part).
+    const Eigen::Vector3d u = len > 0 ? Eigen::Vector3d(d / len) : Eigen::Vector3d::UnitX();
     const double push = (tolerance_m - len) / (wi + wj);
     s.x[i] -= wi * push * u;
     s.x[j] += wj * push * u;

@@ -68,8 +68,9 @@ int SurfaceCrossings::crossings(const Eigen::Vector3d& p, const Eigen::Vector3d&
     next[k] += delta[k];
   }
   std::sort(hits.begin(), hits.end());
+  // Two faces met within 1e-9 of the segment's length (a nanometre on a head): through their shared edge or vertex.
   for (size_t i = 1; i < hits.size(); ++i)
-    if (hits[i] == hits[i - 1]) return -1;
+    if (hits[i] - hits[i - 1] <= 1e-9) return -1;
   return int(hits.size());
 }
 

@@ -10,8 +10,8 @@
 //
 // Each crossing is decided by segment_triangle_contact, whose edge signs are
 // exact negatives across a shared edge (segment_triangle.h), so a ray cannot
-// slip between two faces; a ray through an edge or a vertex would meet both
-// faces at the same parameter, and is then turned slightly and cast again.
+// slip between two faces; a ray that meets two faces within a nanometre
+// (through their edge or vertex) is turned slightly and cast again.
 // Faces are found by walking the cells of a uniform grid along the ray
 // (Amanatides and Woo), each face tested once.
 #include <Eigen/Geometry>
@@ -29,7 +29,7 @@ class SurfaceCrossings {
   explicit SurfaceCrossings(const TriMesh& surface, double cell_m = 0.005);
 
   // The faces the segment p -> q crosses or touches, -1 when two of them
-  // meet it at the same parameter (an edge or a vertex: ambiguous parity).
+  // meet it within 1e-9 of its length (an edge or a vertex: ambiguous parity).
   int crossings(const Eigen::Vector3d& p, const Eigen::Vector3d& q) const;
 
   // Whether p is beneath the surface, seen from `centre` (inside the head).

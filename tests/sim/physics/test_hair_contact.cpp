@@ -91,3 +91,40 @@ TEST(HairContact, ThePapersResponseActsOncePerMassNotOncePerPair) {
     EXPECT_EQ(s.v[size_t(2 * k)], Eigen::Vector3d(0, -1, 0)) << "root " << k;
   }
 }
+
+// A contact only pushes. A pair handed to the response that is already
+// farther apart than the tolerance (an earlier push separated it, or a
+// wider search found it) stays where it is; the response pulled it back to
+// the tolerance before.
+TEST(HairContact, AContactPushesAndNeverPullsAPairThatIsAlreadyApart) {
+  HairState s = two_strands(0.003);  // tips 3 mm apart, tolerance 2 mm
+  const HairState before = s;
+  StepInputs in;
+  push_apart(s, {{2, 5}}, 0.002, in, true);
+  EXPECT_EQ(s.x, before.x);
+  EXPECT_EQ(s.v, before.v);
+}
+
+// Three tips in a row 0.5 and 0.75 mm apart: one pass of pushes leaves a
+// pair under the tolerance; more passes over the same pairs (positions
+// only) bring every pair to it. On the way two tips meet at one point
+// exactly; they used to be skipped there for ever (no direction to part).
+TEST(HairContact, PushesRepeatedOverTheSamePairsConverge) {
+  HairState s = two_strands(0.0005);
+  s.x.insert(s.x.end(), {Eigen::Vector3d(0, 0.05, 0.1), Eigen::Vector3d(0.0005, -0.0, 0.05),
+                         Eigen::Vector3d(0.001, -0.05, 0)});
+  s.v.resize(9, Eigen::Vector3d::Zero());
+  s.root_head.push_back(s.x[6]), s.normal_head.push_back(Eigen::Vector3d::UnitY());
+  StepInputs in;
+  const std::vector<ClosePair> pairs = find_close_pairs(s, BroadPhase::exhaustive, 0.002, 1);
+  ASSERT_EQ(pairs.size(), 3u);  // the three tips, pairwise
+  const auto under = [&] {
+    int n = 0;
+    for (const ClosePair& p : pairs) n += (s.x[size_t(p.j)] - s.x[size_t(p.i)]).norm() < 0.002 * (1 - 1e-3);  // the report's slack
+    return n;
+  };
+  push_apart(s, pairs, 0.002, in, false);
+  EXPECT_GT(under(), 0) << "one pass should not be enough here, or the test shows nothing";
+  for (int pass = 0; pass < 30; ++pass) push_apart(s, pairs, 0.002, in, false);
+  EXPECT_EQ(under(), 0);
+}

@@ -192,3 +192,35 @@ TEST(Integrators, ImplicitEulerSolvesEachStrandOnItsOwnWhateverTheOthersLookLike
   for (int i = 0; i < 30; ++i) step(Integrator::implicit_euler, both, in, w1), step(Integrator::implicit_euler, alone, in, w2);
   for (size_t k = 0; k < 10; ++k) EXPECT_EQ(both.x[10 + k], alone.x[k]) << k;
 }
+
+// Follow-the-leader with the projection response: a mass thrown at a flat
+// scalp (y = 0) from beside its parent meets it closer to the parent than
+// the rest length, so restoring the length swings it through the surface.
+// Kept at length, the segment ends at its rest length and above the scalp;
+// pushed out along the normal (the response before, keep_lengths = false),
+// it ends 9 % short.
+TEST(Integrators, FollowTheLeaderKeepsRestLengthAgainstTheScalp) {
+  TriMesh flat;
+  flat.vertices = {{-1, 0, -1}, {-1, 0, 1}, {1, 0, 1}, {1, 0, -1}};
+  flat.faces = {{0, 1, 2}, {0, 2, 3}};
+  const ScalpContact scalp(flat, ScalpMethod::swept);
+  const auto run = [&](bool keep_lengths) {
+    HairState s = test::one_strand({{0, 0.006, 0}, {0.0095, 0.003, 0}, {0.0195, 0.003, 0}}, 0.01, 1e-5);
+    s.v[1] = s.v[2] = Eigen::Vector3d(-0.5, -0.5, 0);
+    HairPhysics physics;
+    physics.gravity_mps2 = 0;
+    StepInputs in;
+    in.physics = &physics, in.scalp = &scalp, in.dt = 1.0 / 60, in.keep_lengths = keep_lengths;
+    StepScratch w;
+    step(Integrator::ftl, s, in, w);
+    return std::pair(max_stretch(s), std::min(s.x[1].y(), s.x[2].y()));
+  };
+  const auto [kept, kept_lowest] = run(true);
+  const auto [pushed, pushed_lowest] = run(false);
+  std::printf("|stretch| kept at length %.2e, pushed out %.3f; lowest mass %.2e / %.2e m\n", kept, pushed, kept_lowest,
+              pushed_lowest);
+  EXPECT_LT(kept, 1e-12);
+  EXPECT_GE(kept_lowest, 0.0);
+  EXPECT_GT(pushed, 0.05) << "the old response shortened this segment: without it the test shows nothing";
+  EXPECT_GE(pushed_lowest, 0.0);
+}

@@ -86,3 +86,29 @@ TEST(ScalpContact, ThePapersResponseZeroesTheVelocityAndAddsItsForces) {
   EXPECT_LT((f[1] - (-2e-4) * Eigen::Vector3d(0.5, -1, 0)).norm(), 1e-15);
   EXPECT_EQ(f[0], Eigen::Vector3d::Zero());
 }
+
+// A mass whose segment from its parent went through the scalp turns about
+// the parent onto the contact plane, lifted by the skin: its distance to
+// the parent stays the rest length exactly. Pushed out along the normal
+// (the response before), the segment stretched.
+TEST(ScalpContact, KeptOutsideAtLengthTheSegmentKeepsItsRestLength) {
+  const ScalpContact scalp(square(), ScalpMethod::swept);
+  const ScalpContact::StepPoses still(Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity());
+  const Eigen::Vector3d parent(0, 0.004, 0);
+  const double length = 0.01;
+  const Eigen::Vector3d through = parent + length * Eigen::Vector3d(0.6, -0.8, 0);  // 4 mm below the scalp
+  Eigen::Vector3d x = through;
+  EXPECT_EQ(keep_outside_at_length(scalp, still, parent, length, x), 1);
+  EXPECT_NEAR((x - parent).norm(), length, 1e-15);
+  EXPECT_NEAR(x.y(), kSkin_m, 1e-15);
+  EXPECT_GT(x.x(), through.x());  // turned on, not pulled back
+  // Along the normal instead: the same mass ends 0.5 mm above the scalp, 30 % short of its rest length.
+  Eigen::Vector3d pushed = through;
+  ASSERT_TRUE(push_out_of_scalp(scalp, still, HairPhysics{}, parent, pushed, nullptr, true));
+  EXPECT_GT(std::abs((pushed - parent).norm() / length - 1), 0.25);
+  // A segment that meets no scalp is left alone.
+  Eigen::Vector3d free = parent + length * Eigen::Vector3d(1, 0, 0);
+  const Eigen::Vector3d was = free;
+  EXPECT_EQ(keep_outside_at_length(scalp, still, parent, length, free), 0);
+  EXPECT_EQ(free, was);
+}

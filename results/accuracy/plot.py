@@ -1,0 +1,56 @@
+"""summary.csv, summary.json and accuracy_vs_cost.png from the runs in DIR (run.sh).
+
+Accuracy from each variant's first round (the frames do not depend on the round); ms a frame the
+median over the rounds, and every cost also as a ratio to the scene's `before` variant."""
+import csv, json, os, statistics, sys
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+
+src, dst = sys.argv[1], sys.argv[2]
+variants = [l.strip() for l in open(os.path.join(src, "variants.txt")) if l.strip()]
+rows = []
+for v in variants:
+    scene, variant = v.split("_", 1)
+    rounds = sorted(d for d in os.listdir(src) if d.startswith(v + ".") and os.path.isdir(os.path.join(src, d)))
+    ms = [json.load(open(os.path.join(src, d, "frames.json")))["timings_s"]["ms_per_frame"] for d in rounds]
+    first = json.load(open(os.path.join(src, rounds[0], "frames.json")))
+    a = first["accuracy"]
+    rows.append({"scene": scene, "variant": variant, "rounds": len(ms), "ms_per_frame": statistics.median(ms),
+                 "max_stretch_pct": 100 * a["max_stretch"], "p99_stretch_pct": 100 * a["max_p99_stretch"],
+                 "max_beneath": a["max_beneath_surface"], "frames_with_beneath": a["frames_with_masses_beneath"],
+                 "under_tolerance_pct": 100 * a["under_tolerance_share"], "close_pairs_found": a["close_pairs_found"],
+                 "energy_max_drift_j": a["energy_max_drift_j"], "frames": first["frames_simulated"],
+                 "strands": first["strands"], "masses": first["masses_per_strand"]})
+for r in rows:
+    base = next(b for b in rows if b["scene"] == r["scene"] and b["variant"] == "before")
+    r["cost_vs_before"] = r["ms_per_frame"] / base["ms_per_frame"]
+with open(os.path.join(dst, "summary.csv"), "w", newline="") as f:
+    w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
+    w.writeheader()
+    for r in rows:
+        w.writerow({k: (f"{x:.4g}" if isinstance(x, float) else x) for k, x in r.items()})
+json.dump({"made_by": "results/accuracy/run.sh", "rows": rows}, open(os.path.join(dst, "summary.json"), "w"), indent=1)
+
+scenes = sorted({r["scene"] for r in rows}, key=["demo", "table1", "violent"].index)
+fig, axes = plt.subplots(1, 3, figsize=(15, 4.5))
+marks = {"before": "x", "kept": "o", "kept_2_passes": "s", "kept_8_passes": "^"}
+for ax, (key, label) in zip(axes, [("max_stretch_pct", "max stretch, % (target <= 1)"),
+                                   ("max_beneath", "most masses beneath the surface at a frame's end (target 0)"),
+                                   ("under_tolerance_pct", "pairs left under tolerance, % of found (target <= 1)")]):
+    for i, sc in enumerate(scenes):
+        for r in (r for r in rows if r["scene"] == sc):
+            ax.scatter(r["ms_per_frame"], r[key], marker=marks[r["variant"]], color=f"C{i}", s=50,
+                       label=f"{sc} {r['variant']}")
+    ax.set_xscale("log")
+    ax.set_xlabel("ms a frame (median of the rounds)")
+    ax.set_title(label, fontsize=9)
+    ax.grid(alpha=0.3)
+axes[0].legend(fontsize=6, ncol=2)
+fig.suptitle("Accuracy against cost: before issue 19 (x), lengths kept (o), with 2 and 8 contact passes (square, triangle)")
+fig.tight_layout()
+fig.savefig(os.path.join(dst, "accuracy_vs_cost.png"), dpi=110)
+for r in rows:
+    print(f"{r['scene']:8s} {r['variant']:14s} {r['ms_per_frame']:8.2f} ms ({r['cost_vs_before']:.2f}x)  stretch "
+          f"{r['max_stretch_pct']:6.2f} % p99 {r['p99_stretch_pct']:5.2f} %  beneath {r['max_beneath']:4d}  under "
+          f"{r['under_tolerance_pct']:6.2f} %")
