@@ -127,11 +127,17 @@ void turn_onto_plane(const Eigen::Vector3d& parent, double length_m, const Eigen
 
 int keep_outside_at_length(const ScalpContact& scalp, const ScalpContact::StepPoses& end_poses,
                            const Eigen::Vector3d& parent, double length_m, Eigen::Vector3d& x) {
+  constexpr int kMaxTurns = 8;
   Eigen::Vector3d surface, n;
   int turns = 0;
   while (scalp.reached(end_poses, parent, x, surface, n)) {
-    if (turns == 3) {
-      put_outside(surface, n, x, true);
+    if (turns == kMaxTurns) {
+      // Out along the normal by its depth, or back along the segment to where it met the surface:
+      // whichever keeps the length better.
+      Eigen::Vector3d out = x, back = x;
+      put_outside(surface, n, out, true), put_outside(surface, n, back);
+      const auto error = [&](const Eigen::Vector3d& y) { return std::abs((y - parent).norm() - length_m); };
+      x = error(out) <= error(back) ? out : back;
       return 2;
     }
     turn_onto_plane(parent, length_m, surface, n, x);

@@ -77,10 +77,11 @@ bool push_out_of_scalp(const ScalpContact& scalp, const ScalpContact::StepPoses&
 // the segment parent -> x reaches the surface (head at its end pose), x turns
 // about the parent onto the contact's plane lifted by the skin (the point of
 // the sphere |x - parent| = L nearest x on the outer side; a plane at most L
-// below the parent), up to three times for a curved surface; if it still
-// reaches it, x is pushed out along the normal by its depth (the length
-// given up for the contact). Returns 0 when it never reached the surface, 1
-// when it was kept at length, 2 when it was pushed out.
+// below the parent), up to eight times for a curved surface; if it still
+// reaches it, x goes out along the normal by its depth or back along the
+// segment to where it met the surface, whichever changes the length less
+// (some length given up, never the contact). Returns 0 when it never
+// reached the surface, 1 when it was kept at length, 2 when it gave up length.
 int keep_outside_at_length(const ScalpContact& scalp, const ScalpContact::StepPoses& end_poses,
                            const Eigen::Vector3d& parent, double length_m, Eigen::Vector3d& x);
 

@@ -1,6 +1,7 @@
 #include "sim/scene/scene_sim.h"
 
 #include "core/stopwatch.h"
+#include "sim/physics/contact_passes.h"
 #include "sim/physics/scalp_contact.h"
 #include "sim/scene/grow_skeletons.h"
 
@@ -44,6 +45,11 @@ SceneSim::SceneSim(const Scene& sc, const Package& package, PoseAt pose) : physi
     settle.in.physics = &damped, settle.in.scalp = &settle_scalp, settle.in.dt = 1.0 / 120;
     settle.in.threads = scene_threads(sc);
     settle.in.keep_lengths = sc.collision.keep_lengths;
+    settle.in.pose0 = settle.in.pose1 = start;
+    // The drape knows the scalp only: a strand hanging past an ear or the jaw can start inside the
+    // head, where a swept test never finds it. One sweep from the roots puts every mass outside, at
+    // rest length from its parent (not for the scene before issue 19, keep_lengths false).
+    if (sc.collision.keep_lengths) contact_and_length_passes(s_, settle.in, {}, 0.0, 1);
     settle.substeps = 120;
     Stepper(settle, [start](double) { return start; }).frame(s_);
     for (auto& v : s_.v) v.setZero();
