@@ -43,6 +43,8 @@ for ax, (key, label) in zip(axes, [("max_stretch_pct", "max stretch, % (target <
             ax.scatter(r["ms_per_frame"], r[key], marker=marks[r["variant"]], color=f"C{i}", s=50,
                        label=f"{sc} {r['variant']}")
     ax.set_xscale("log")
+    if key == "max_beneath":
+        ax.set_yscale("symlog", linthresh=1)
     ax.set_xlabel("ms a frame (median of the rounds)")
     ax.set_title(label, fontsize=9)
     ax.grid(alpha=0.3)

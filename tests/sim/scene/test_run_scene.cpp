@@ -73,6 +73,11 @@ TEST(RunScene, ViolentShakeLeavesNoMassInsideTheHeadUnderTheScalp) {
   EXPECT_GT(checked, 100000);
   EXPECT_EQ(inside, 0);
   EXPECT_TRUE(r.finite);
+  // The run's own accuracy report agrees (its referee: ray parity on the package's head), and the
+  // strands keep their rest length against the head.
+  EXPECT_EQ(r.accuracy.max_beneath, 0);
+  EXPECT_LT(r.accuracy.max_stretch, 1e-9);
+  for (const RunFrame& f : kept) ASSERT_EQ(f.accuracy.beneath, 0) << "frame " << f.index;
 }
 
 TEST(RunScene, SameSceneGivesBitIdenticalFramesOnAnyNumberOfThreads) {
