@@ -5,12 +5,7 @@
 # summary.json and accuracy_vs_cost.png (plot.py). Runs from the checkout's
 # top folder; makes the packages it needs (as results/table1 and results/lod do).
 #   results/accuracy/run.sh
-set -euo pipefail
-cd "$(dirname "$0")/../.."
-bin=${HAIRLOD_BIN:-build/bin}
-scan=${HAIRLOD_ASSETS:-../shared/assets}/heads/lee_perry_smith.obj
-[ -x "$bin/hairsim" ] || { echo "run.sh: build first (make build): no $bin/hairsim" >&2; exit 2; }
-[ -f "$scan" ] || { echo "run.sh: the scan is missing: $scan (set HAIRLOD_ASSETS)" >&2; exit 2; }
+source "$(dirname "$0")/../run_common.sh"
 [ -f build/demo/package/head.glb ] || "$bin/scalp_tools" preprocess --input build/assets/synthetic_head.obj --out build/demo/package > /dev/null
 [ -f build/table1/package/head.glb ] || "$bin/scalp_tools" preprocess --scalp-triangles 104 --out build/table1/package > /dev/null
 [ -f build/lod/scan_package/head.glb ] || "$bin/scalp_tools" preprocess --input "$scan" --roots 100000 --out build/lod/scan_package > /dev/null

@@ -6,12 +6,7 @@
 #   hairsim guides  100 000 strands interpolated from 5 000 simulated guides
 # From the checkout's top folder: the recorded commands name paths relative to it.
 #   results/lod/run.sh
-set -euo pipefail
-cd "$(dirname "$0")/../.."
-bin=${HAIRLOD_BIN:-build/bin}
-scan=${HAIRLOD_ASSETS:-../shared/assets}/heads/lee_perry_smith.obj
-[ -x "$bin/hairsim" ] || { echo "run.sh: build first (make build): no $bin/hairsim" >&2; exit 2; }
-[ -f "$scan" ] || { echo "run.sh: the scan is missing: $scan (set HAIRLOD_ASSETS)" >&2; exit 2; }
+source "$(dirname "$0")/../run_common.sh"
 "$bin/scalp_tools" preprocess --input "$scan" --roots 100000 --out build/lod/scan_package > /dev/null
 "$bin/hairsim" plan --scene results/lod/scene.json --out results/lod --samples 4 --divisors 1 --divisors 4 \
   --divisors 16 --divisors 64 --divisors 256 > /dev/null
