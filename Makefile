@@ -48,8 +48,10 @@ deps-npm: deps
 	@[ -d $(GLTF_VALIDATOR) ] || npm install --prefix $(BUILD_DIR)/tools --no-save --no-audit --no-fund \
 	  gltf-validator@$(GLTF_VALIDATOR_VERSION)
 
+# Configured again when the presets changed since (a changed preset's flags
+# reach an existing build folder).
 configure: deps-npm
-	@[ -f $(BUILD_DIR)/CMakeCache.txt ] || cmake --preset $(PRESET)
+	@[ -f $(BUILD_DIR)/CMakeCache.txt ] && [ $(BUILD_DIR)/CMakeCache.txt -nt CMakePresets.json ] || cmake --preset $(PRESET)
 
 build: configure
 	cmake --build $(BUILD_DIR) -j $(JOBS)

@@ -1,16 +1,14 @@
 #include "sim/scene/scene.h"
 
-#include "sim/scene/scene_keys.h"
-
 #include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <limits>
 #include <span>
-#include <utility>
 
 #include "core/error.h"
 #include "core/machine.h"
+#include "sim/scene/scene_keys.h"
 
 namespace hairlod {
 

@@ -7,7 +7,9 @@
 // Every key is optional except "package". A key the reader does not know, a
 // value of the wrong type or out of range is an Error naming the file and the
 // full key path ("scene.json: unknown key \"forces.airfriction\" (did you mean
-// ...)"), so a typo never silently falls back to a default.
+// ...)"), so a typo never silently falls back to a default. One table per
+// section in scene.cpp (key, member, unit, bounds, doc) reads, writes back
+// and documents every key (docs/scene_format.md, `hairsim scene-format`).
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
