@@ -7,10 +7,13 @@
 //   2. every strand's segment lengths restored from its root outwards, each
 //      mass put back at rest length from its parent towards where it is and
 //      kept outside the scalp at that length (keep_outside_at_length).
-// Round after round the pushes and the lengths agree more; the last word is
-// the lengths' and the scalp's, so a strand ends at rest length and outside
-// the surface, and the pairs still under the tolerance are what the rounds
-// could not separate (counted by the run's accuracy report). Positions
+// The last word is the lengths' and the scalp's, so a strand ends at rest
+// length and outside the surface (but where keep_outside_at_length gives up
+// length). Measured (results/accuracy/): the rounds take the scan under a
+// violent shake to no mass inside the head and no stretch, but do not
+// separate hair lying in layers: the pairs still under the tolerance at a
+// frame's end are about as many as were found (the run's accuracy report
+// counts them). Positions
 // only: velocities keep the step's (the hair response has already removed
 // the pairs' closing speed). Strands in parallel for step 2; the answer
 // does not depend on the thread count.
