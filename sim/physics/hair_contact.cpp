@@ -65,7 +65,6 @@ void push_apart(HairState& s, const std::vector<ClosePair>& pairs, double tolera
   }
 }
 
-
 std::vector<ClosePair> find_close_pairs(HairState& s, BroadPhase method, double tolerance_m, int threads) {
   // The broad phase reads the positions in place: lent to its struct and back.
   StrandSet set;
