@@ -136,11 +136,9 @@ void run(const RunOptions& o) {
   std::optional<FrameRenderer> renderer;
   if (!scene.outputs.render_frames.empty()) renderer.emplace(scene, package, dir);
   json renders = json::array();
-  const std::vector<int>& render_frames = scene.outputs.render_frames;
   const RunSummary r = run_scene(scene, package, [&](const RunFrame& f) {
     frames.add(f);  // every frames_every-th and every render frame
-    if (std::find(render_frames.begin(), render_frames.end(), f.index) != render_frames.end())
-      renders.push_back(renderer->render(f));
+    if (f.render) renders.push_back(renderer->render(f));
   }, show_progress);
   if (!r.finite)
     throw Error(o.scene + ": the simulation blew up at frame " + std::to_string(r.first_bad_frame) +

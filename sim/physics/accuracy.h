@@ -44,7 +44,4 @@ class AccuracyProbe {
   double tolerance_m_;
 };
 
-// The p-th quantile (0..1) of the segments' |stretch|, and the largest.
-double stretch_quantile(const HairState& s, double q);
-
 }  // namespace hairlod

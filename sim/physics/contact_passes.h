@@ -9,24 +9,18 @@
 //      kept outside the scalp at that length (keep_outside_at_length).
 // The last word is the lengths' and the scalp's, so a strand ends at rest
 // length and outside the surface (but where keep_outside_at_length gives up
-// length). Measured (results/accuracy/): the rounds take the scan under a
-// violent shake to no mass inside the head and no stretch, but do not
-// separate hair lying in layers: the pairs still under the tolerance at a
-// frame's end are about as many as were found (the run's accuracy report
-// counts them). Positions
-// only: velocities keep the step's (the hair response has already removed
-// the pairs' closing speed). Strands in parallel for step 2; the answer
-// does not depend on the thread count.
+// length). Positions only: velocities keep the step's (the hair response has
+// already removed the pairs' closing speed). Strands in parallel for step 2;
+// the answer does not depend on the thread count. Measured
+// (results/accuracy/): the rounds take the scan under a violent shake to no
+// mass inside the head and no stretch, but do not separate hair lying in
+// layers (the run's accuracy report counts the pairs left).
 #include "collision/hair_broad_phase.h"
 #include "sim/physics/integrators.h"
 
 namespace hairlod {
 
-struct PassStats {
-  int scalp_contacts = 0;  // masses kept outside over the rounds
-};
-
-PassStats contact_and_length_passes(HairState& s, const StepInputs& in, const std::vector<ClosePair>& pairs,
+void contact_and_length_passes(HairState& s, const StepInputs& in, const std::vector<ClosePair>& pairs,
                                     double tolerance_m, int passes);
 
 }  // namespace hairlod

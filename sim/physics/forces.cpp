@@ -75,12 +75,32 @@ double total_energy(const HairState& s, const HairPhysics& p) {
   return e;
 }
 
-double max_stretch(const HairState& s) {
+namespace {
+
+// |x_{i+1} - x_i| / L - 1 of every segment (i + 1 not a root), in order.
+template <class F>
+void for_each_stretch(const HairState& s, F&& f) {
   const size_t n = size_t(s.masses_per_strand);
-  double worst = 0;
   for (size_t i = 0; i + 1 < s.x.size(); ++i)
-    if ((i + 1) % n) worst = std::max(worst, std::abs((s.x[i + 1] - s.x[i]).norm() / s.rest_length_m - 1));
+    if ((i + 1) % n) f(std::abs((s.x[i + 1] - s.x[i]).norm() / s.rest_length_m - 1));
+}
+
+}  // namespace
+
+double max_stretch(const HairState& s) {
+  double worst = 0;
+  for_each_stretch(s, [&](double e) { worst = std::max(worst, e); });
   return worst;
+}
+
+double stretch_quantile(const HairState& s, double q) {
+  std::vector<double> e;
+  e.reserve(s.x.size());
+  for_each_stretch(s, [&](double x) { e.push_back(x); });
+  if (e.empty()) return 0;
+  const size_t k = std::min(e.size() - 1, size_t(std::floor(q * double(e.size() - 1))));
+  std::nth_element(e.begin(), e.begin() + long(k), e.end());
+  return e[k];
 }
 
 }  // namespace hairlod

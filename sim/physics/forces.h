@@ -38,5 +38,7 @@ double total_energy(const HairState& s, const HairPhysics& p);
 
 // Largest |x_{i+1} - x_i| / L - 1 over all segments.
 double max_stretch(const HairState& s);
+// The q-th quantile (0..1) of the segments' |x_{i+1} - x_i| / L - 1.
+double stretch_quantile(const HairState& s, double q);
 
 }  // namespace hairlod

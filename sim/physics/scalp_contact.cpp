@@ -111,16 +111,18 @@ bool push_out_of_scalp(const ScalpContact& scalp, const ScalpContact::StepPoses&
 
 namespace {
 
-// The point of the sphere |x - parent| = L nearest x with (x - surface) . n >= skin.
-void turn_onto_plane(const Eigen::Vector3d& parent, double length_m, const Eigen::Vector3d& surface,
+// The point of the sphere |x - parent| = L nearest x with (x - surface) . n >= skin;
+// false when x is already on that side (nothing to turn).
+bool turn_onto_plane(const Eigen::Vector3d& parent, double length_m, const Eigen::Vector3d& surface,
                      const Eigen::Vector3d& n, Eigen::Vector3d& x) {
   Eigen::Vector3d d = x - parent;
   d = d.norm() > 0 ? Eigen::Vector3d(d.normalized()) : n;
   const double lowest = std::clamp(-((parent - surface).dot(n) - kSkin_m) / length_m, -1.0, 1.0);  // least d . n
-  if (d.dot(n) >= lowest) return;
+  if (d.dot(n) >= lowest) return false;
   Eigen::Vector3d t = d - d.dot(n) * n;
   t = t.norm() > 1e-12 ? Eigen::Vector3d(t.normalized()) : n.unitOrthogonal();
   x = parent + length_m * (lowest * n + std::sqrt(1 - lowest * lowest) * t);
+  return true;
 }
 
 }  // namespace
@@ -131,7 +133,8 @@ int keep_outside_at_length(const ScalpContact& scalp, const ScalpContact::StepPo
   Eigen::Vector3d surface, n;
   int turns = 0;
   while (scalp.reached(end_poses, parent, x, surface, n)) {
-    if (turns == kMaxTurns) {
+    // A turn that leaves x where it is would meet the same contact again: give up length at once.
+    if (turns == kMaxTurns || !turn_onto_plane(parent, length_m, surface, n, x)) {
       // Out along the normal by its depth, or back along the segment to where it met the surface:
       // whichever keeps the length better.
       Eigen::Vector3d out = x, back = x;
@@ -140,7 +143,6 @@ int keep_outside_at_length(const ScalpContact& scalp, const ScalpContact::StepPo
       x = error(out) <= error(back) ? out : back;
       return 2;
     }
-    turn_onto_plane(parent, length_m, surface, n, x);
     ++turns;
   }
   return turns > 0 ? 1 : 0;

@@ -39,7 +39,7 @@ RunSummary run_scene(const Scene& sc, const Package& package, const FrameSink& k
   const std::set<int> renders(sc.outputs.render_frames.begin(), sc.outputs.render_frames.end());
   RunFrame f;
   const auto emit = [&](int index, const FrameStats& stats, const FrameAccuracy& a) {
-    f.index = index, f.t_s = sim.t_s(), f.pose = motion(f.t_s), f.accuracy = a;
+    f.index = index, f.t_s = sim.t_s(), f.pose = motion(f.t_s), f.accuracy = a, f.render = renders.count(index) > 0;
     f.scalp_contacts = stats.scalp_contacts, f.hair_pairs = stats.hair_pairs;
     positions_as_float(s, f.positions);
     if (keep) keep(f);
@@ -61,7 +61,7 @@ RunSummary run_scene(const Scene& sc, const Package& package, const FrameSink& k
     }
     acc.close_pairs_found += stats.last_hair_pairs;
     const FrameAccuracy a = measure();
-    if (frame % sc.outputs.frames_every == 0 || renders.count(frame)) emit(frame, stats, a);
+    if (frame % sc.outputs.frames_every == 0 || renders.count(frame) > 0) emit(frame, stats, a);
     if (progress) progress(frame, frames);
   }
   return out;

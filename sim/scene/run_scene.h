@@ -20,6 +20,7 @@ struct RunFrame {
   std::vector<Eigen::Vector3f> positions;                  // every mass, world frame
   int scalp_contacts = 0, hair_pairs = 0;                  // found during the frame's substeps
   FrameAccuracy accuracy;                                  // at the frame's end (sim/physics/accuracy.h)
+  bool render = false;                                     // one of the scene's render_frames
 };
 
 // The run's worst frame for each accuracy figure (every simulated frame

@@ -20,7 +20,6 @@ FrameStats Stepper::substep(HairState& s) {
   out.scalp_contacts = step(setup_.integrator, s, in, scratch_).scalp_contacts;
   if (setup_.contact_passes > 0)
     contact_and_length_passes(s, in, pairs_, setup_.hair_tolerance_m, setup_.contact_passes);
-  out.last_hair_pairs = out.hair_pairs;
   ++steps_;
   return out;
 }
@@ -34,8 +33,8 @@ FrameStats Stepper::frame(HairState& s) {
   for (int k = 0; k < setup_.substeps; ++k) {
     const FrameStats sub = substep(s);
     out.scalp_contacts += sub.scalp_contacts, out.hair_pairs += sub.hair_pairs;
-    out.last_hair_pairs = setup_.hair_once_per_frame ? out.hair_pairs : sub.hair_pairs;
   }
+  out.last_hair_pairs = int(pairs_.size());
   return out;
 }
 

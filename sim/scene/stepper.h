@@ -30,7 +30,7 @@ struct StepperSetup {
 
 struct FrameStats {
   int scalp_contacts = 0, hair_pairs = 0;  // found before the substeps' integrator steps (not in the passes)
-  int last_hair_pairs = 0;                 // of the frame's last substep
+  int last_hair_pairs = 0;                 // frame(): the pairs the frame last found (its last substep's)
 };
 
 class Stepper {

@@ -20,8 +20,12 @@ SurfaceCrossings::SurfaceCrossings(const TriMesh& surface, double cell_m) {
     boxes.push_back(box);
     all.extend(box);
   }
+  if (cell_m <= 0) {
+    double edges = 0;
+    for (const TrianglePlanes& t : planes_) edges += (t.v[1] - t.v[0]).norm() + (t.v[2] - t.v[1]).norm() + (t.v[0] - t.v[2]).norm();
+    cell_m = planes_.empty() ? 1.0 : std::max(1e-6, edges / double(planes_.size()));  // 3 x the mean edge
+  }
   grid_ = build_face_grid(boxes, cell_m);
-  seen_.assign(planes_.size(), -1);
   if (!boxes.empty()) reach_m_ = 2 * all.sizes().norm();
 }
 
@@ -40,7 +44,12 @@ int SurfaceCrossings::crossings(const Eigen::Vector3d& p, const Eigen::Vector3d&
     t0 = std::max(t0, lo), t1 = std::min(t1, hi);
   }
   if (t0 > t1) return 0;
-  ++query_;
+  // Per thread, the query that last tested each face: the count only rises, so a stamp left by another
+  // query (or another surface) never matches this one.
+  thread_local std::vector<long long> seen;
+  thread_local long long query = 0;
+  if (seen.size() < planes_.size()) seen.resize(planes_.size(), -1);
+  ++query;
   std::vector<double> hits;
   const Eigen::Vector3d start = a + t0 * d;
   Eigen::Vector3i cell, step;
@@ -56,8 +65,8 @@ int SurfaceCrossings::crossings(const Eigen::Vector3d& p, const Eigen::Vector3d&
     const int c = grid_.cell(cell.x(), cell.y(), cell.z());
     for (int i = grid_.first[size_t(c)]; i < grid_.first[size_t(c) + 1]; ++i) {
       const int f = grid_.faces[size_t(i)];
-      if (seen_[size_t(f)] == query_) continue;
-      seen_[size_t(f)] = query_;
+      if (seen[size_t(f)] == query) continue;
+      seen[size_t(f)] = query;
       const double t = segment_triangle_contact(p, q, planes_[size_t(f)]);
       if (t >= 0) hits.push_back(t);
     }

@@ -13,7 +13,8 @@
 // slip between two faces; a ray that meets two faces within a nanometre
 // (through their edge or vertex) is turned slightly and cast again.
 // Faces are found by walking the cells of a uniform grid along the ray
-// (Amanatides and Woo), each face tested once.
+// (Amanatides and Woo), each face tested once. Queries may run on several
+// threads at once.
 #include <Eigen/Geometry>
 #include <vector>
 
@@ -25,8 +26,9 @@ namespace hairlod {
 
 class SurfaceCrossings {
  public:
-  // cell_m: the grid's cell edge (a few mm for a head).
-  explicit SurfaceCrossings(const TriMesh& surface, double cell_m = 0.005);
+  // cell_m: the grid's cell edge; 0: three times the mean edge length, so a
+  // cell holds a few dozen faces whatever the mesh's resolution.
+  explicit SurfaceCrossings(const TriMesh& surface, double cell_m = 0);
 
   // The faces the segment p -> q crosses or touches, -1 when two of them
   // meet it within 1e-9 of its length (an edge or a vertex: ambiguous parity).
@@ -39,8 +41,6 @@ class SurfaceCrossings {
   std::vector<TrianglePlanes> planes_;
   FaceGrid grid_;
   double reach_m_ = 1;  // longer than any ray inside the surface's box
-  mutable std::vector<int> seen_;  // per face: the query that last tested it (one thread at a time)
-  mutable int query_ = 0;
 };
 
 }  // namespace hairlod
