@@ -34,25 +34,29 @@ json.dump({"made_by": "results/accuracy/run.sh", "rows": rows}, open(os.path.joi
 
 scenes = sorted({r["scene"] for r in rows}, key=["demo", "table1", "violent"].index)
 fig, axes = plt.subplots(1, 3, figsize=(15, 4.5))
-marks = {"before": "x", "kept": "o", "kept_2_passes": "s", "kept_8_passes": "^"}
 for ax, (key, label) in zip(axes, [("max_stretch_pct", "max stretch, % (target <= 1)"),
                                    ("max_beneath", "most masses beneath the surface at a frame's end (target 0)"),
                                    ("under_tolerance_pct", "pairs left under tolerance, % of found (target <= 1)")]):
     for i, sc in enumerate(scenes):
-        for r in (r for r in rows if r["scene"] == sc):
-            ax.scatter(r["ms_per_frame"], r[key], marker=marks[r["variant"]], color=f"C{i}", s=50,
-                       label=f"{sc} {r['variant']}")
+        mine = [r for r in rows if r["scene"] == sc]
+        kept = [r for r in mine if r["variant"] != "before"]
+        ax.plot([r["ms_per_frame"] for r in kept], [r[key] for r in kept], "o-", color=f"C{i}", label=f"{sc}: kept, "
+                "then 4, 16, 64 passes")
+        for r in mine:
+            if r["variant"] == "before":
+                ax.scatter(r["ms_per_frame"], r[key], marker="x", color=f"C{i}", s=60, label=f"{sc}: before")
+            ax.axvline(1.5 * next(b["ms_per_frame"] for b in mine if b["variant"] == "before"), color=f"C{i}",
+                       lw=0.6, ls=":")
     ax.set_xscale("log")
-    if key == "max_beneath":
-        ax.set_yscale("symlog", linthresh=1)
-    ax.set_xlabel("ms a frame (median of the rounds)")
+    ax.set_yscale("symlog", linthresh=1)
+    ax.set_xlabel("ms a frame (median of the rounds); dotted: 1.5x before")
     ax.set_title(label, fontsize=9)
     ax.grid(alpha=0.3)
-axes[0].legend(fontsize=6, ncol=2)
-fig.suptitle("Accuracy against cost: before issue 19 (x), lengths kept (o), with 2 and 8 contact passes (square, triangle)")
+axes[0].legend(fontsize=7)
+fig.suptitle("Accuracy against cost: before issue 19 (x), lengths kept, then at most 4, 16 and 64 contact passes")
 fig.tight_layout()
 fig.savefig(os.path.join(dst, "accuracy_vs_cost.png"), dpi=110)
 for r in rows:
-    print(f"{r['scene']:8s} {r['variant']:14s} {r['ms_per_frame']:8.2f} ms ({r['cost_vs_before']:.2f}x)  stretch "
+    print(f"{r['scene']:8s} {r['variant']:10s} {r['ms_per_frame']:8.2f} ms ({r['cost_vs_before']:.2f}x)  stretch "
           f"{r['max_stretch_pct']:6.2f} % p99 {r['p99_stretch_pct']:5.2f} %  beneath {r['max_beneath']:4d}  under "
           f"{r['under_tolerance_pct']:6.2f} %")

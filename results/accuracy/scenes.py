@@ -6,32 +6,40 @@
   violent     the scan's package, 1000 strands x 80 masses, shake 60 deg at 3 Hz, the whole head
 
 Variants: before (keep_lengths false: ftl's scalp response pushed along the normal, as before issue 19),
-kept (keep_lengths true, the default), and kept with 2 and 8 contact passes.
+kept (keep_lengths true, the default), and kept with 4, 16 and 64 contact passes at most.
+results/stability/contact.py imports scenes() for its integrators.
 """
 import json, os, sys
 
-top = sys.argv[1] if len(sys.argv) > 1 else "."
-out = os.path.join(top, "build", "accuracy")
-os.makedirs(out, exist_ok=True)
 
-demo = json.load(open(os.path.join(top, "assets/scenes/demo_shake.json")))
-demo["package"] = "../demo/package"
-common = {"integrator": "ftl", "forces": {"contact": "projection", "coulomb_mu": 0.3}}
-table1 = dict(common, package="../table1/package",
-              hair={"strands": 100, "masses": 80, "length_m": 0.25, "strand_mass_kg": 0.001, "stiffness_n_per_m": 500},
-              motion={"preset": "shake", "amplitude_deg": 20, "frequency_hz": 1},
-              time={"frame_s": 1 / 30, "substeps": 1, "duration_s": 3.0},
-              collision={"scalp": "swept", "surface": "scalp", "hair": "uniform_grid", "hair_tolerance_m": 0.002})
-violent = dict(common, package="../lod/scan_package",
-               hair={"strands": 1000, "masses": 80, "length_m": 0.25, "strand_mass_kg": 0.001, "stiffness_n_per_m": 500},
-               motion={"preset": "shake", "amplitude_deg": 60, "frequency_hz": 3},
-               time={"frame_s": 1 / 30, "substeps": 2, "duration_s": 2.0},
-               collision={"scalp": "swept", "surface": "head", "hair": "uniform_grid", "hair_tolerance_m": 0.002})
-variants = {"before": (False, 0), "kept": (True, 0), "kept_2_passes": (True, 2), "kept_8_passes": (True, 8)}
-for name, scene in {"demo": demo, "table1": table1, "violent": violent}.items():
-    for v, (keep, passes) in variants.items():
-        s = json.loads(json.dumps(scene))
-        s["collision"]["keep_lengths"], s["collision"]["contact_passes"] = keep, passes
-        s.setdefault("outputs", {})["render_frames"] = []
-        json.dump(s, open(os.path.join(out, f"{name}_{v}.json"), "w"), indent=1)
-        print(f"{name}_{v}")
+def scenes(top):
+    """The scenes by name, with packages named relative to build/<study>/."""
+    demo = json.load(open(os.path.join(top, "assets/scenes/demo_shake.json")))
+    demo["package"] = "../demo/package"
+    common = {"integrator": "ftl", "forces": {"contact": "projection", "coulomb_mu": 0.3}}
+    hair = {"strands": 100, "masses": 80, "length_m": 0.25, "strand_mass_kg": 0.001, "stiffness_n_per_m": 500}
+    table1 = dict(common, package="../table1/package", hair=hair,
+                  motion={"preset": "shake", "amplitude_deg": 20, "frequency_hz": 1},
+                  time={"frame_s": 1 / 30, "substeps": 1, "duration_s": 3.0},
+                  collision={"scalp": "swept", "surface": "scalp", "hair": "uniform_grid", "hair_tolerance_m": 0.002})
+    violent = dict(common, package="../lod/scan_package", hair=dict(hair, strands=1000),
+                   motion={"preset": "shake", "amplitude_deg": 60, "frequency_hz": 3},
+                   time={"frame_s": 1 / 30, "substeps": 2, "duration_s": 2.0},
+                   collision={"scalp": "swept", "surface": "head", "hair": "uniform_grid", "hair_tolerance_m": 0.002})
+    return {"demo": demo, "table1": table1, "violent": violent}
+
+
+VARIANTS = {"before": (False, 0), "kept": (True, 0), "passes_4": (True, 4), "passes_16": (True, 16),
+            "passes_64": (True, 64)}
+
+if __name__ == "__main__":
+    top = sys.argv[1] if len(sys.argv) > 1 else "."
+    out = os.path.join(top, "build", "accuracy")
+    os.makedirs(out, exist_ok=True)
+    for name, scene in scenes(top).items():
+        for v, (keep, passes) in VARIANTS.items():
+            s = json.loads(json.dumps(scene))
+            s["collision"]["keep_lengths"], s["collision"]["contact_passes"] = keep, passes
+            s.setdefault("outputs", {})["render_frames"] = []
+            json.dump(s, open(os.path.join(out, f"{name}_{v}.json"), "w"), indent=1)
+            print(f"{name}_{v}")

@@ -1,34 +1,78 @@
 #include "sim/physics/contact_passes.h"
 
+#include <algorithm>
+#include <cstdint>
+
 #include "sim/physics/hair_contact.h"
 
 namespace hairlod {
 namespace {
 
-// Strand k from its root outwards: each mass at rest length from its parent, outside the scalp.
-void restore_lengths(HairState& s, const StepInputs& in, const ScalpContact::StepPoses& end_poses, size_t k) {
+// Strand k from mass `from` (a global index; its root is never moved)
+// outwards: each mass at rest length from its parent, outside the scalp.
+void restore_lengths(HairState& s, const ScalpContact* scalp, const ScalpContact::StepPoses& end_poses, size_t k,
+                     size_t from) {
   const size_t n = size_t(s.masses_per_strand), base = k * n;
-  for (size_t i = base + 1; i < base + n; ++i) {
+  for (size_t i = std::max(from, base + 1); i < base + n; ++i) {
     const Eigen::Vector3d d = s.x[i] - s.x[i - 1];
     const double len = d.norm();
     s.x[i] = s.x[i - 1] + s.rest_length_m * (len > 0 ? Eigen::Vector3d(d / len) : Eigen::Vector3d(0, -1, 0));
-    if (in.scalp) keep_outside_at_length(*in.scalp, end_poses, s.x[i - 1], s.rest_length_m, s.x[i]);
+    if (scalp) keep_outside_at_length(*scalp, end_poses, s.x[i - 1], s.rest_length_m, s.x[i]);
   }
+}
+
+// The watched pairs (within kPairReach x the tolerance) and how many are under the tolerance.
+int watch(HairState& s, BroadPhase method, double tolerance_m, int threads, std::vector<ClosePair>& pairs) {
+  pairs = find_close_pairs(s, method, kPairReach * tolerance_m, threads);
+  int under = 0;
+  for (const ClosePair& p : pairs) under += (s.x[size_t(p.j)] - s.x[size_t(p.i)]).norm() <= tolerance_m;
+  return under;
 }
 
 }  // namespace
 
-void contact_and_length_passes(HairState& s, const StepInputs& in, const std::vector<ClosePair>& pairs,
-                               double tolerance_m, int passes) {
-  StepInputs at_end = in;
-  at_end.pose0 = in.pose1;
+void restore_lengths_outside(HairState& s, const StepInputs& in) {
   const ScalpContact::StepPoses end_poses(in.pose1, in.pose1);
   const int strands = s.strands();
-  for (int pass = 0; pass < passes; ++pass) {
-    if (!pairs.empty()) push_apart(s, pairs, tolerance_m, at_end, false);
 #pragma omp parallel for schedule(static) num_threads(in.threads) if (in.threads > 1)
-    for (int k = 0; k < strands; ++k) restore_lengths(s, in, end_poses, size_t(k));
+  for (int k = 0; k < strands; ++k) restore_lengths(s, in.scalp, end_poses, size_t(k), 0);
+}
+
+PassesStats contact_and_length_passes(HairState& s, const StepInputs& in, BroadPhase method, double tolerance_m,
+                                      int passes) {
+  PassesStats st;
+  std::vector<ClosePair> pairs;
+  st.pairs_found = watch(s, method, tolerance_m, in.threads, pairs);
+  if (st.pairs_found == 0) return st;
+  const ScalpContact::StepPoses end_poses(in.pose1, in.pose1);
+  const StepInputs no_scalp;  // the pushes skip the scalp: the lengths after them keep it
+  const size_t n = size_t(s.masses_per_strand);
+  std::vector<int> moved, touched;
+  std::vector<size_t> first(size_t(s.strands()), SIZE_MAX);  // per strand: the first mass a round's pushes moved
+  while (st.rounds < passes) {
+    push_apart(s, pairs, tolerance_m, no_scalp, false, &moved, (1 + kPairMargin) * tolerance_m);
+    if (moved.empty()) {
+      // The watched pairs are apart: look again, for pairs the rounds brought together.
+      if (st.looks == 1 + kLooksAgain || watch(s, method, tolerance_m, in.threads, pairs) == 0) break;
+      ++st.looks;
+      continue;
+    }
+    ++st.rounds;
+    touched.clear();
+    for (const int i : moved) {
+      const size_t k = size_t(i) / n;
+      if (first[k] == SIZE_MAX) touched.push_back(int(k));
+      first[k] = std::min(first[k], size_t(i));
+    }
+    const int count = int(touched.size());
+#pragma omp parallel for schedule(dynamic, 4) num_threads(in.threads) if (in.threads > 1)
+    for (int t = 0; t < count; ++t) {
+      const size_t k = size_t(touched[size_t(t)]);
+      restore_lengths(s, in.scalp, end_poses, k, first[k]);
+      first[k] = SIZE_MAX;
+    }
   }
+  return st;
 }
 
 }  // namespace hairlod

@@ -1,26 +1,45 @@
 #pragma once
-// Contact and length solved together, after a step: `passes` rounds of
-//   1. the hair pairs found before the step (a few mm apart they stay
-//      neighbours over a step) pushed apart to the tolerance where they are
-//      closer (push_apart, hair_contact.h, positions only, the head at its
-//      end pose), then
-//   2. every strand's segment lengths restored from its root outwards, each
-//      mass put back at rest length from its parent towards where it is and
-//      kept outside the scalp at that length (keep_outside_at_length).
-// The last word is the lengths' and the scalp's, so a strand ends at rest
-// length and outside the surface (but where keep_outside_at_length gives up
-// length). Positions only: velocities keep the step's (the hair response has
-// already removed the pairs' closing speed). Strands in parallel for step 2;
-// the answer does not depend on the thread count. Measured
-// (results/accuracy/): the rounds take the scan under a violent shake to no
-// mass inside the head and no stretch, but do not separate hair lying in
-// layers (the run's accuracy report counts the pairs left).
+// Hair contact and length solved together, after a step (Gauss-Seidel
+// rounds of two projections). The pairs of masses on different strands
+// within kPairReach x the tolerance are found at the step's end (a pair a
+// little apart can be pushed together by a neighbour's correction, so it is
+// watched too); then up to `passes` rounds of
+//   1. every watched pair closer than the tolerance pushed apart to
+//      (1 + kPairMargin) x the tolerance (push_apart, hair_contact.h: half
+//      each, a root does not move), then
+//   2. each strand a push moved restored from its first moved mass outwards:
+//      each mass back at rest length from its parent, towards where it is,
+//      kept outside the scalp at that length (keep_outside_at_length, the
+//      head at its end pose).
+// When no watched pair is under the tolerance the pairs are found again (the
+// rounds bring new ones together), at most kLooksAgain times, and the rounds
+// stop when none is. The last word is the lengths' and the scalp's, so a
+// strand ends at rest length and outside the surface (but where
+// keep_outside_at_length gives up length); the margin keeps a pair the
+// lengths move back a little above the tolerance. Positions only: velocities
+// keep the step's. Strands in parallel for step 2; the answer does not depend
+// on the thread count. Measured in results/accuracy/: dense hair needs many
+// rounds (the demo's 300 strands 60 to 100 a step to converge).
 #include "collision/hair_broad_phase.h"
 #include "sim/physics/integrators.h"
 
 namespace hairlod {
 
-void contact_and_length_passes(HairState& s, const StepInputs& in, const std::vector<ClosePair>& pairs,
-                                    double tolerance_m, int passes);
+inline constexpr double kPairReach = 1.5;    // pairs watched: closer than this x the tolerance
+inline constexpr double kPairMargin = 0.05;  // pushed to (1 + this) x the tolerance
+inline constexpr int kLooksAgain = 4;        // times the pairs are found again in a step, at most
+
+struct PassesStats {
+  int pairs_found = 0;  // under the tolerance at the step's end, before the rounds
+  int rounds = 0;       // rounds run
+  int looks = 1;        // times the pairs were found
+};
+
+PassesStats contact_and_length_passes(HairState& s, const StepInputs& in, BroadPhase method, double tolerance_m,
+                                      int passes);
+
+// Every strand from its root outwards: each mass at rest length from its
+// parent and outside the scalp (the head at in.pose1).
+void restore_lengths_outside(HairState& s, const StepInputs& in);
 
 }  // namespace hairlod

@@ -22,7 +22,8 @@ void paper_response(HairState& s, const HairPhysics& p, const std::vector<CloseP
 }  // namespace
 
 void push_apart(HairState& s, const std::vector<ClosePair>& pairs, double tolerance_m, const StepInputs& in,
-                bool velocities) {
+                bool velocities, std::vector<int>* moved_out, double push_to_m) {
+  const double target = std::max(push_to_m, tolerance_m);
   // Each moved mass's position before the pushes, kept for the scalp test.
   thread_local std::vector<Eigen::Vector3d> before;
   thread_local std::vector<int> moved;
@@ -41,7 +42,7 @@ void push_apart(HairState& s, const std::vector<ClosePair>& pairs, double tolera
       if (!s.is_root(k) && !is_moved[k]) is_moved[k] = 1, before[k] = s.x[k], moved.push_back(int(k));
     // Two masses at one point part along X (any fixed way: they must part).
     const Eigen::Vector3d u = len > 0 ? Eigen::Vector3d(d / len) : Eigen::Vector3d::UnitX();
-    const double push = (tolerance_m - len) / (wi + wj);
+    const double push = (target - len) / (wi + wj);
     s.x[i] -= wi * push * u;
     s.x[j] += wj * push * u;
     if (!velocities) continue;
@@ -51,6 +52,7 @@ void push_apart(HairState& s, const std::vector<ClosePair>& pairs, double tolera
       s.v[j] -= wj / (wi + wj) * closing * u;
     }
   }
+  if (moved_out) *moved_out = moved;
   if (!in.scalp) return;
   // A mass pushed through the scalp goes back out: its whole move, from
   // where it was to where the pushes left it, is tested (one query per mass).

@@ -252,9 +252,10 @@ const Key<Scene> kCollisionKeys[] = {
         "ftl with projection: a mass whose segment went through the scalp turns about its parent onto the "
         "contact plane at rest length (false: pushed out along the normal, stretching the segment)"),
     key<&Scene::collision, &CollisionSpec::contact_passes>(
-        "contact_passes", "", closed(0, 20),
-        "after each substep, rounds of hair pairs pushed apart and lengths restored from the roots with the "
-        "scalp kept outside (sim/physics/contact_passes.h); 0: none"),
+        "contact_passes", "", closed(0, 200),
+        "after each substep, at most this many rounds of the step's hair pairs pushed apart and lengths "
+        "restored from the roots with the scalp kept outside, instead of the hair response before the step "
+        "(sim/physics/contact_passes.h); 0: none"),
 };
 
 const Key<Scene> kOutputsKeys[] = {

@@ -49,8 +49,14 @@ SceneSim::SceneSim(const Scene& sc, const Package& package, PoseAt pose) : physi
     // The drape knows the scalp only: a strand hanging past an ear or the jaw can start inside the
     // head, where a swept test never finds it. One sweep from the roots puts every mass outside, at
     // rest length from its parent (not for the scene before issue 19, keep_lengths false).
-    if (sc.collision.keep_lengths) contact_and_length_passes(s_, settle.in, {}, 0.0, 1);
+    if (sc.collision.keep_lengths) restore_lengths_outside(s_, settle.in);
     settle.substeps = 120;
+    // With contact passes the hair starts apart too (the run's pairs resolved at every settling step).
+    if (sc.collision.contact_passes > 0) {
+      settle.hair = broad_phase(sc.collision.hair);
+      settle.hair_tolerance_m = sc.collision.hair_tolerance_m;
+      settle.contact_passes = sc.collision.contact_passes;
+    }
     Stepper(settle, [start](double) { return start; }).frame(s_);
     for (auto& v : s_.v) v.setZero();
   }

@@ -7,8 +7,8 @@ namespace hairlod {
 Stepper::Stepper(const StepperSetup& setup, PoseAt pose) : setup_(setup), pose_(std::move(pose)) {}
 
 int Stepper::hair_contacts(HairState& s) {
-  pairs_.clear();
-  return setup_.hair ? resolve_hair_contacts(s, setup_.in, *setup_.hair, setup_.hair_tolerance_m, &pairs_) : 0;
+  last_pairs_ = setup_.hair ? resolve_hair_contacts(s, setup_.in, *setup_.hair, setup_.hair_tolerance_m) : 0;
+  return last_pairs_;
 }
 
 FrameStats Stepper::substep(HairState& s) {
@@ -16,10 +16,14 @@ FrameStats Stepper::substep(HairState& s) {
   in.pose0 = pose_(t_s());
   in.pose1 = pose_(double(steps_ + 1) * in.dt);
   FrameStats out;
-  if (!setup_.hair_once_per_frame) out.hair_pairs = hair_contacts(s);
+  // With contact passes the step's own pairs are resolved after it, and the response before it is not run.
+  const bool passes = setup_.contact_passes > 0 && setup_.hair;
+  if (!setup_.hair_once_per_frame && !passes) out.hair_pairs = hair_contacts(s);
   out.scalp_contacts = step(setup_.integrator, s, in, scratch_).scalp_contacts;
-  if (setup_.contact_passes > 0)
-    contact_and_length_passes(s, in, pairs_, setup_.hair_tolerance_m, setup_.contact_passes);
+  if (passes) {
+    last_pairs_ = out.hair_pairs =
+        contact_and_length_passes(s, in, *setup_.hair, setup_.hair_tolerance_m, setup_.contact_passes).pairs_found;
+  }
   ++steps_;
   return out;
 }
@@ -34,7 +38,7 @@ FrameStats Stepper::frame(HairState& s) {
     const FrameStats sub = substep(s);
     out.scalp_contacts += sub.scalp_contacts, out.hair_pairs += sub.hair_pairs;
   }
-  out.last_hair_pairs = int(pairs_.size());
+  out.last_hair_pairs = last_pairs_;
   return out;
 }
 

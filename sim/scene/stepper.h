@@ -6,7 +6,7 @@
 // step's own constraints, follow-the-leader's lengths, have the last word,
 // as the paper's response changes the net force before it integrates), then
 // takes one step of the integrator with its scalp contacts, and last solves
-// contacts and lengths together for `contact_passes` rounds.
+// hair contacts and lengths together for up to `contact_passes` rounds.
 #include <functional>
 #include <optional>
 
@@ -25,12 +25,14 @@ struct StepperSetup {
   std::optional<BroadPhase> hair;  // hair-hair contact, none when empty
   double hair_tolerance_m = 0.002;
   bool hair_once_per_frame = false;  // the paper's Table 1 timing: hair-hair once a frame, before its substeps
-  int contact_passes = 0;  // after each substep: rounds of contacts and lengths solved together (contact_passes.h)
+  int contact_passes = 0;  // after each substep: up to this many rounds of hair contacts and lengths (contact_passes.h)
 };
 
 struct FrameStats {
   int scalp_contacts = 0, hair_pairs = 0;  // found before the substeps' integrator steps (not in the passes)
-  int last_hair_pairs = 0;                 // frame(): the pairs the frame last found (its last substep's)
+  // frame(): the close pairs its last substep found: after the integrator
+  // step when contact passes run (the pairs they resolve), before it otherwise.
+  int last_hair_pairs = 0;
 };
 
 class Stepper {
@@ -49,7 +51,7 @@ class Stepper {
 
  private:
   int hair_contacts(HairState& s);
-  std::vector<ClosePair> pairs_;  // the last substep's, for the passes
+  int last_pairs_ = 0;  // FrameStats::last_hair_pairs
 
   StepperSetup setup_;
   PoseAt pose_;

@@ -3,7 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include <map>
+#include <utility>
+
 #include "collision/segment_triangle.h"
+#include "geometry/closest_on_triangle.h"
 
 namespace hairlod {
 
@@ -26,6 +30,21 @@ SurfaceCrossings::SurfaceCrossings(const TriMesh& surface, double cell_m) {
     cell_m = planes_.empty() ? 1.0 : std::max(1e-6, edges / double(planes_.size()));  // 3 x the mean edge
   }
   grid_ = build_face_grid(boxes, cell_m);
+  // The border: edges of one face, and their vertices.
+  std::map<std::pair<int, int>, int> uses;
+  for (const Eigen::Vector3i& f : surface.faces)
+    for (int k = 0; k < 3; ++k) ++uses[std::minmax(f[k], f[(k + 1) % 3])];
+  std::vector<char> border_vertex(surface.vertices.size(), 0);
+  for (const auto& [edge, count] : uses)
+    if (count == 1) border_vertex[size_t(edge.first)] = border_vertex[size_t(edge.second)] = 1;
+  for (const Eigen::Vector3i& f : surface.faces) {
+    unsigned char bits = 0;
+    for (int k = 0; k < 3; ++k) {
+      if (uses[std::minmax(f[k], f[(k + 1) % 3])] == 1) bits |= 1u << (kEdge + k);
+      if (border_vertex[size_t(f[k])]) bits |= 1u << k;
+    }
+    border_.push_back(bits);
+  }
   if (!boxes.empty()) reach_m_ = 2 * all.sizes().norm();
 }
 
@@ -83,6 +102,40 @@ int SurfaceCrossings::crossings(const Eigen::Vector3d& p, const Eigen::Vector3d&
   return int(hits.size());
 }
 
+bool SurfaceCrossings::beside_border(const Eigen::Vector3d& p) const {
+  if (planes_.empty()) return false;
+  thread_local std::vector<long long> seen;
+  thread_local long long query = 0;
+  if (seen.size() < planes_.size()) seen.resize(planes_.size(), -1);
+  ++query;
+  double best = INFINITY;
+  int best_feature = kFace, best_face = -1;
+  // Boxes of growing half-width r around p: every face within r of p has its box in the box's cells,
+  // so once the nearest face found is within r it is the nearest.
+  for (double r = 1 / grid_.inv_cell;; r *= 2) {
+    Eigen::Vector3i lo, hi;
+    if (grid_.cells_of(p.array() - r, p.array() + r, lo, hi))
+      for (int k = lo.z(); k <= hi.z(); ++k)
+        for (int j = lo.y(); j <= hi.y(); ++j)
+          for (int i = lo.x(); i <= hi.x(); ++i) {
+            const int c = grid_.cell(i, j, k);
+            for (int e = grid_.first[size_t(c)]; e < grid_.first[size_t(c) + 1]; ++e) {
+              const int f = grid_.faces[size_t(e)];
+              if (seen[size_t(f)] == query) continue;
+              seen[size_t(f)] = query;
+              const TrianglePlanes& t = planes_[size_t(f)];
+              const Closest q = closest_on_triangle(p, t.v[0], t.v[1], t.v[2]);
+              const double d = (q.point - p).norm();
+              if (d < best) best = d, best_feature = q.feature, best_face = f;
+            }
+          }
+    if (best <= r || r > reach_m_) break;
+  }
+  if (best_face < 0 || best_feature == kFace || !(border_[size_t(best_face)] >> best_feature & 1u)) return false;
+  const TrianglePlanes& t = planes_[size_t(best_face)];
+  return best <= std::max({(t.v[1] - t.v[0]).norm(), (t.v[2] - t.v[1]).norm(), (t.v[0] - t.v[2]).norm()});
+}
+
 bool SurfaceCrossings::beneath(const Eigen::Vector3d& p, const Eigen::Vector3d& centre) const {
   Eigen::Vector3d out = p - centre;
   if (out.norm() == 0) out = Eigen::Vector3d::UnitY();
@@ -91,7 +144,7 @@ bool SurfaceCrossings::beneath(const Eigen::Vector3d& p, const Eigen::Vector3d& 
   for (int attempt = 0; attempt < 8; ++attempt) {
     const Eigen::Vector3d dir = (out + 1e-3 * attempt * Eigen::Vector3d(0.577, 0.331, -0.747)).normalized();
     const int n = crossings(p, p + reach_m_ * dir);
-    if (n >= 0) return n % 2 == 1;
+    if (n >= 0) return n % 2 == 1 && !beside_border(p);
   }
   return false;
 }

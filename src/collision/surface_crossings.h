@@ -6,7 +6,13 @@
 // for a closed head, for one open at the neck (the ray leaves away from the
 // centre, through the cranium or the face), and for an open patch such as
 // the scalp (a mass in the skull under the scalp crosses it once on its way
-// out; one beside the head below the hairline, none).
+// out; one beside the head below the hairline, none). Near an open border a
+// ray can leave through the patch from a point that is beside it, below the
+// plane of a border face but beyond its edge (under an overhang of the
+// patch as seen from the centre): so an odd count is beneath unless p is
+// beside the border: the surface point nearest p is on the border (an edge
+// of one face, or a vertex on one) and p is within that face's longest edge
+// of it. Farther in (deep in a skull under a scalp cap), the ray decides.
 //
 // Each crossing is decided by segment_triangle_contact, whose edge signs are
 // exact negatives across a shared edge (segment_triangle.h), so a ray cannot
@@ -37,9 +43,14 @@ class SurfaceCrossings {
   // Whether p is beneath the surface, seen from `centre` (inside the head).
   bool beneath(const Eigen::Vector3d& p, const Eigen::Vector3d& centre) const;
 
+  // Whether the surface point nearest p is on the border, within its face's
+  // longest edge of p (ties between faces: the first found).
+  bool beside_border(const Eigen::Vector3d& p) const;
+
  private:
   std::vector<TrianglePlanes> planes_;
   FaceGrid grid_;
+  std::vector<unsigned char> border_;  // per face: bit k corner k, bit kEdge + k edge k -> k + 1 on the border
   double reach_m_ = 1;  // longer than any ray inside the surface's box
 };
 

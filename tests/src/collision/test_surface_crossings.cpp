@@ -85,3 +85,32 @@ TEST(SurfaceCrossings, ARayThroughAVertexOrAlongAnEdgeIsTurnedNotMiscounted) {
     EXPECT_FALSE(crossings.beneath(outer, centre));
   }
 }
+
+// Beside an open border, under the plane of a border face: a ray from a centre out to the side
+// leaves through the patch (an odd count), but the point is beyond the patch's edge, not beneath it.
+// Found on Table 1's scalp, where a mass hanging 3 mm below a root at the forehead's hairline was
+// counted beneath it. A point under the patch's inside, as near its border, stays beneath; so does
+// one beyond the border by more than a face (the ray decides there, as the sphere test above checks).
+TEST(SurfaceCrossings, APointBesideAnOpenBorderUnderItsPlaneIsNotBeneath) {
+  TriMesh square;
+  square.vertices = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+  square.faces = {{0, 1, 2}, {0, 2, 3}};
+  const SurfaceCrossings s(square);
+  const Eigen::Vector3d centre(2, 0.5, -1);
+  const Eigen::Vector3d beside(1.002, 0.5, -0.005), under(0.99, 0.5, -0.005);
+  ASSERT_EQ(s.crossings(beside, beside + 10 * (beside - centre).normalized()), 1);  // the parity alone says beneath
+  EXPECT_TRUE(s.beside_border(beside));
+  EXPECT_FALSE(s.beneath(beside, centre));
+  EXPECT_FALSE(s.beside_border(under));
+  EXPECT_TRUE(s.beneath(under, centre));
+  const Eigen::Vector3d far_centre(4, 0.5, -3), far_beyond(2.25, 0.5, -1.5);  // 1.95 from the edge; diagonal 1.41
+  ASSERT_EQ(s.crossings(far_beyond, far_beyond + 10 * (far_beyond - far_centre).normalized()), 1);
+  EXPECT_FALSE(s.beside_border(far_beyond));
+  EXPECT_TRUE(s.beneath(far_beyond, far_centre));
+  // Closed, the same square's border is gone: a cube's bottom face under the square's point.
+  TriMesh cube;
+  cube.vertices = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, -1}, {1, 0, -1}, {1, 1, -1}, {0, 1, -1}};
+  cube.faces = {{0, 1, 2}, {0, 2, 3}, {4, 6, 5}, {4, 7, 6}, {0, 4, 5}, {0, 5, 1}, {1, 5, 6}, {1, 6, 2},
+                {2, 6, 7}, {2, 7, 3}, {3, 7, 4}, {3, 4, 0}};
+  EXPECT_FALSE(SurfaceCrossings(cube).beside_border(beside));
+}
