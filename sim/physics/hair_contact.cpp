@@ -63,7 +63,12 @@ void push_apart(HairState& s, const std::vector<ClosePair>& pairs, double tolera
 #pragma omp parallel for schedule(static) num_threads(in.threads) if (in.threads > 1)
   for (int m = 0; m < count; ++m) {
     const size_t k = size_t(ids[m]);
-    push_out_of_scalp(*in.scalp, poses, *in.physics, from[k], s.x[k], nullptr);
+    // Put back out, the move is tested again: out of one face's plane can be into another part of
+    // the head (a crease, an ear); then the mass is not pushed at all (where it was is outside).
+    Eigen::Vector3d surface, normal;
+    if (push_out_of_scalp(*in.scalp, poses, *in.physics, from[k], s.x[k], nullptr) &&
+        in.scalp->reached(poses, from[k], s.x[k], surface, normal))
+      s.x[k] = from[k];
   }
 }
 

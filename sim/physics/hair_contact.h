@@ -30,7 +30,8 @@ std::vector<ClosePair> find_close_pairs(HairState& s, BroadPhase method, double 
 // each; a root does not move), and with `velocities` loses its closing
 // speed; a pair already apart is left alone (contacts push, never pull).
 // Then every moved mass whose move went through the scalp (head at
-// in.pose0) is pushed back out. `moved` (when given) gets the masses moved;
+// in.pose0) is pushed back out, or where its move out still meets the
+// scalp, put back where it was. `moved` (when given) gets the masses moved;
 // push_to_m > tolerance_m pushes a pair under the tolerance further, to
 // push_to_m (0: to the tolerance).
 void push_apart(HairState& s, const std::vector<ClosePair>& pairs, double tolerance_m, const StepInputs& in,

@@ -1,7 +1,9 @@
 #include "sim/physics/scalp_contact.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <vector>
 
 #include "collision/sdf_grid.h"
 #include "collision/swept_point_scalp.h"
@@ -127,22 +129,61 @@ bool turn_onto_plane(const Eigen::Vector3d& parent, double length_m, const Eigen
 
 }  // namespace
 
+namespace {
+
+// Where turns onto contact planes did not get the segment start -> x clear (its last contact: surface
+// and n). Rest length kept if a clear direction is found: to the points below turned to rest length
+// about the parent, then to 26 directions around it (the cube's faces, edges and corners), the nearest
+// the segment's first; else length given up before the contact: out along the normal by its depth,
+// back to where the segment met the surface (lifted by the skin), or along the segment to a skin
+// short of that, whichever keeps the length best; else the segment's start. Each is taken only if the
+// segment to it meets nothing (out of one face's plane can be into another part of the head: a
+// crease, an ear). Returns whether the length was kept.
+bool clear_fallback(const ScalpContact& scalp, const ScalpContact::StepPoses& end_poses, const Eigen::Vector3d& parent,
+                    const Eigen::Vector3d& start, double length_m, const Eigen::Vector3d& surface,
+                    const Eigen::Vector3d& n, Eigen::Vector3d& x) {
+  const Eigen::Vector3d d = (x - start).normalized();
+  Eigen::Vector3d out = x, back = x;
+  put_outside(surface, n, out, true), put_outside(surface, n, back);
+  const Eigen::Vector3d along = start + std::max(0.0, (surface - start).norm() - kSkin_m) * d;
+  const auto at_length = [&](const Eigen::Vector3d& dir) {
+    return dir.norm() > 0 ? Eigen::Vector3d(parent + length_m * dir.normalized()) : parent;
+  };
+  std::vector<Eigen::Vector3d> kept = {at_length(out - parent), at_length(back - parent), at_length(along - parent),
+                                       at_length(d + n), at_length(n)};
+  std::array<Eigen::Vector3d, 26> around;
+  int k = 0;
+  for (int i = -1; i <= 1; ++i)
+    for (int j = -1; j <= 1; ++j)
+      for (int l = -1; l <= 1; ++l)
+        if (i || j || l) around[size_t(k++)] = Eigen::Vector3d(i, j, l).normalized();
+  std::sort(around.begin(), around.end(), [&](const auto& a, const auto& b) { return a.dot(d) > b.dot(d); });
+  for (const Eigen::Vector3d& dir : around) kept.push_back(at_length(dir));
+  Eigen::Vector3d s2, n2;
+  for (const Eigen::Vector3d& c : kept)
+    if (!scalp.reached(end_poses, start, c, s2, n2)) return x = c, true;
+  std::array<Eigen::Vector3d, 3> shorter = {out, back, along};
+  const auto error = [&](const Eigen::Vector3d& y) { return std::abs((y - parent).norm() - length_m); };
+  std::sort(shorter.begin(), shorter.end(), [&](const auto& a, const auto& b) { return error(a) < error(b); });
+  x = start;
+  for (const Eigen::Vector3d& c : shorter)
+    if (!scalp.reached(end_poses, start, c, s2, n2)) return x = c, false;
+  return false;
+}
+
+}  // namespace
+
 int keep_outside_at_length(const ScalpContact& scalp, const ScalpContact::StepPoses& end_poses,
-                           const Eigen::Vector3d& parent, double length_m, Eigen::Vector3d& x) {
+                           const Eigen::Vector3d& parent, double length_m, Eigen::Vector3d& x,
+                           const Eigen::Vector3d* from) {
+  const Eigen::Vector3d& start = from ? *from : parent;
   constexpr int kMaxTurns = 8;
   Eigen::Vector3d surface, n;
   int turns = 0;
-  while (scalp.reached(end_poses, parent, x, surface, n)) {
-    // A turn that leaves x where it is would meet the same contact again: give up length at once.
-    if (turns == kMaxTurns || !turn_onto_plane(parent, length_m, surface, n, x)) {
-      // Out along the normal by its depth, or back along the segment to where it met the surface:
-      // whichever keeps the length better.
-      Eigen::Vector3d out = x, back = x;
-      put_outside(surface, n, out, true), put_outside(surface, n, back);
-      const auto error = [&](const Eigen::Vector3d& y) { return std::abs((y - parent).norm() - length_m); };
-      x = error(out) <= error(back) ? out : back;
-      return 2;
-    }
+  while (scalp.reached(end_poses, start, x, surface, n)) {
+    // A turn that leaves x where it is would meet the same contact again: fall back at once.
+    if (turns == kMaxTurns || !turn_onto_plane(parent, length_m, surface, n, x))
+      return clear_fallback(scalp, end_poses, parent, start, length_m, surface, n, x) ? 1 : 2;
     ++turns;
   }
   return turns > 0 ? 1 : 0;

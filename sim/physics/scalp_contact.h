@@ -78,12 +78,28 @@ bool push_out_of_scalp(const ScalpContact& scalp, const ScalpContact::StepPoses&
 // about the parent onto the contact's plane lifted by the skin (the point of
 // the sphere |x - parent| = L nearest x on the outer side; a plane at most L
 // below the parent), up to eight times for a curved surface; if it still
-// reaches it, x goes out along the normal by its depth or back along the
-// segment to where it met the surface, whichever changes the length less
-// (some length given up, never the contact). Returns 0 when it never
+// reaches it, x goes to the first point whose segment meets nothing of:
+// those planes' points, the contact's normal and 26 directions around the
+// parent, all at rest length; then, length given up before the contact, out
+// along the normal by its depth, back to where the segment met the surface,
+// or short of that along the segment; else the segment's start
+// (scalp_contact.cpp, clear_fallback). The segment is tested from `from`
+// when given (segment_start), else from the parent. Returns 0 when it never
 // reached the surface, 1 when it was kept at length, 2 when it gave up length.
 int keep_outside_at_length(const ScalpContact& scalp, const ScalpContact::StepPoses& end_poses,
-                           const Eigen::Vector3d& parent, double length_m, Eigen::Vector3d& x);
+                           const Eigen::Vector3d& parent, double length_m, Eigen::Vector3d& x,
+                           const Eigen::Vector3d* from = nullptr);
+
+// Where mass i's segment from its parent is tested from: the parent, or
+// when the parent is the root, the root lifted by the skin along its scalp
+// normal (pose: the head's), since a root sits on the remeshed scalp, which
+// can lie a chord's sag inside the head surface, and a test from inside
+// finds nothing between two points inside.
+inline Eigen::Vector3d segment_start(const HairState& s, const Eigen::Isometry3d& pose, size_t i) {
+  const size_t parent = i - 1;
+  if (!s.is_root(parent)) return s.x[parent];
+  return s.x[parent] + kSkin_m * (pose.linear() * s.normal_head[parent / size_t(s.masses_per_strand)]);
+}
 
 // The projection response after a step from x_prev, for every non-root
 // mass. Returns the number of masses that touched.

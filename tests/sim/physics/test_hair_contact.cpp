@@ -7,6 +7,8 @@
 
 #include <cmath>
 
+#include "sim/physics/contact_passes.h"
+
 using namespace hairlod;
 
 namespace {
@@ -127,4 +129,33 @@ TEST(HairContact, PushesRepeatedOverTheSamePairsConverge) {
   EXPECT_GT(under(), 0) << "one pass should not be enough here, or the test shows nothing";
   for (int pass = 0; pass < 30; ++pass) push_apart(s, pairs, 0.002, in, false);
   EXPECT_EQ(under(), 0);
+}
+
+// Two strands of 20 masses from roots 2.5 mm apart, the second leaning onto the first and crossing
+// it at a shallow angle, no scalp: the rounds after a step push the step's pairs apart and restore
+// the lengths from the roots. One round leaves pairs under the tolerance, 40 none, every segment at
+// rest length, and the pairs under the tolerance before the rounds are reported.
+TEST(HairContact, ContactPassesSeparateLayeredStrandsAndKeepTheirLengths) {
+  HairState s;
+  s.masses_per_strand = 20, s.rest_length_m = 0.003, s.mass_kg = 1e-5;
+  for (int k = 0; k < 2; ++k) {
+    const Eigen::Vector3d root(0.0025 * k, 0, 0), dir = Eigen::Vector3d(-0.05 * k, -1, 0).normalized();
+    s.root_head.push_back(root), s.normal_head.push_back(Eigen::Vector3d::UnitY());
+    for (int m = 0; m < 20; ++m) s.x.push_back(root + m * 0.003 * dir);
+  }
+  s.v.assign(s.x.size(), Eigen::Vector3d::Zero());
+  HairPhysics p;
+  StepInputs in;
+  in.physics = &p;
+  const auto under = [](HairState& t) { return find_close_pairs(t, BroadPhase::exhaustive, 0.002 * (1 - 1e-3), 1).size(); };
+  HairState one = s;
+  const PassesStats first = contact_and_length_passes(one, in, BroadPhase::uniform_grid, 0.002, 1);
+  EXPECT_EQ(size_t(first.pairs_found), find_close_pairs(s, BroadPhase::exhaustive, 0.002, 1).size());
+  EXPECT_GE(first.pairs_found, 16);  // masses 4 to 19 of each strand
+  EXPECT_GT(under(one), 0u) << "one round should not be enough here, or the test shows nothing";
+  const PassesStats all = contact_and_length_passes(s, in, BroadPhase::uniform_grid, 0.002, 40);
+  EXPECT_EQ(under(s), 0u);
+  EXPECT_LT(all.rounds, 40);  // stopped when none was left
+  for (size_t i = 1; i < s.x.size(); ++i)
+    if (!s.is_root(i)) EXPECT_NEAR((s.x[i] - s.x[i - 1]).norm(), 0.003, 1e-12) << i;
 }

@@ -8,6 +8,7 @@
 
 #include <Eigen/Geometry>
 
+#include "collision/surface_crossings.h"
 #include "strands.h"
 
 using namespace hairlod;
@@ -111,4 +112,53 @@ TEST(ScalpContact, KeptOutsideAtLengthTheSegmentKeepsItsRestLength) {
   const Eigen::Vector3d was = free;
   EXPECT_EQ(keep_outside_at_length(scalp, still, parent, length, free), 0);
   EXPECT_EQ(free, was);
+}
+
+// A narrow crease (a V slot along Z, walls 11 deg off the vertical, open upwards), a parent 3 mm
+// above its bottom, 0.4 mm from a wall, and segments of 5 mm aimed all round, most into a wall:
+// kept outside, every segment ends clear of both walls (the exact crossing count of
+// collision/surface_crossings.h is 0) and at rest length. Turning onto one wall's plane puts the
+// mass behind the other; the fallback used to move it out along one wall's normal without looking,
+// into the other wall.
+TEST(ScalpContact, KeptOutsideInACreaseEverySegmentEndsClearAtItsRestLength) {
+  TriMesh v;
+  v.vertices = {{-0.004, 0.02, -0.02}, {-0.004, 0.02, 0.02}, {0, 0, 0.02}, {0, 0, -0.02}, {0.004, 0.02, 0.02}, {0.004, 0.02, -0.02}};
+  v.faces = {{0, 1, 2}, {0, 2, 3}, {3, 2, 4}, {3, 4, 5}};  // normals up into the valley
+  const ScalpContact scalp(v, ScalpMethod::swept);
+  const SurfaceCrossings referee(v);
+  const ScalpContact::StepPoses still(Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity());
+  const Eigen::Vector3d parent(0.0002, 0.003, 0);
+  const double length = 0.005;
+  int into_wall = 0, kept = 0;
+  for (int k = 0; k < 400; ++k) {
+    const double polar = M_PI * (k % 20 + 0.5) / 20, azimuth = 2 * M_PI * (k / 20 + 0.37) / 20;
+    Eigen::Vector3d x = parent + length * Eigen::Vector3d(std::sin(polar) * std::cos(azimuth), std::cos(polar),
+                                                          std::sin(polar) * std::sin(azimuth));
+    into_wall += referee.crossings(parent, x) != 0;
+    const int r = keep_outside_at_length(scalp, still, parent, length, x);
+    ASSERT_EQ(referee.crossings(parent, x), 0) << k;
+    kept += r < 2 && std::abs((x - parent).norm() - length) < 1e-12;
+  }
+  EXPECT_GT(into_wall, 100);
+  EXPECT_EQ(kept, 400);
+}
+
+// A root on a remeshed scalp lies a chord's sag inside the head surface (here 0.1 mm under the
+// square), and a segment tested from it to a mass inside meets nothing. Tested from the root
+// lifted by the skin along its normal (segment_start), the mass is found and turned out.
+TEST(ScalpContact, TheFirstSegmentIsTestedFromTheRootLiftedOutOfASagInside) {
+  const ScalpContact scalp(square(), ScalpMethod::swept);
+  const ScalpContact::StepPoses still(Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity());
+  const double length = 0.003;
+  HairState s = two_masses({0, -0.0001, 0}, Eigen::Vector3d(0.002, -0.0001, 0) + Eigen::Vector3d(0, -0.0022, 0));
+  s.rest_length_m = length;
+  Eigen::Vector3d from_root = s.x[1];
+  EXPECT_EQ(keep_outside_at_length(scalp, still, s.x[0], length, from_root), 0);
+  EXPECT_LT(from_root.y(), 0);  // left inside
+  const Eigen::Vector3d start = segment_start(s, Eigen::Isometry3d::Identity(), 1);
+  EXPECT_NEAR(start.y(), kSkin_m - 0.0001, 1e-15);
+  Eigen::Vector3d lifted = s.x[1];
+  EXPECT_EQ(keep_outside_at_length(scalp, still, s.x[0], length, lifted, &start), 1);
+  EXPECT_GE(lifted.y(), kSkin_m - 1e-12);
+  EXPECT_NEAR((lifted - s.x[0]).norm(), length, 1e-12);
 }
