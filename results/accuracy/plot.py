@@ -48,7 +48,8 @@ for ax, (key, label) in zip(axes, [("max_stretch_pct", "max stretch, % (target <
             ax.axvline(1.5 * next(b["ms_per_frame"] for b in mine if b["variant"] == "before"), color=f"C{i}",
                        lw=0.6, ls=":")
     ax.set_xscale("log")
-    ax.set_yscale("symlog", linthresh=1)
+    ax.set_yscale("symlog", linthresh=0.1)
+    ax.set_ylim(bottom=0)
     ax.set_xlabel("ms a frame (median of the rounds); dotted: 1.5x before")
     ax.set_title(label, fontsize=9)
     ax.grid(alpha=0.3)

@@ -127,10 +127,6 @@ bool turn_onto_plane(const Eigen::Vector3d& parent, double length_m, const Eigen
   return true;
 }
 
-}  // namespace
-
-namespace {
-
 // Where turns onto contact planes did not get the segment start -> x clear (its last contact: surface
 // and n). Rest length kept if a clear direction is found: to the points below turned to rest length
 // about the parent, then to 26 directions around it (the cube's faces, edges and corners), the nearest
