@@ -11,6 +11,8 @@ target_link_libraries(scalp_cgal PUBLIC hairlod_core PRIVATE CGAL::CGAL Threads:
 
 add_library(scalp_tools_commands STATIC
   builtin_head.cpp
+  ccd_benchmark_command.cpp
+  ccd_queries.cpp
   collision_queries.cpp
   collision_study.cpp
   compare_collision_command.cpp
@@ -40,7 +42,7 @@ add_library(scalp_tools_commands STATIC
 target_include_directories(scalp_tools_commands PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(scalp_tools_commands
   PUBLIC hairlod_core hairlod_reference hairlod_render scalp_cgal CLI11::CLI11 nlohmann_json::nlohmann_json
-  PRIVATE hairlod_warnings)
+  PRIVATE gmp mpfr hairlod_warnings)
 target_compile_definitions(scalp_tools_commands PRIVATE HAIRLOD_ASSETS_DEFAULT="${HAIRLOD_ASSETS_DEFAULT}")
 
 add_executable(scalp_tools main.cpp)

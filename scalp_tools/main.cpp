@@ -4,6 +4,7 @@
 #include "cli/run_cli.h"
 #include "core/version.h"
 #include "scalp_tools/batch_command.h"
+#include "scalp_tools/ccd_benchmark_command.h"
 #include "scalp_tools/compare_collision_command.h"
 #include "scalp_tools/hair_textures_command.h"
 #include "scalp_tools/inspect_command.h"
@@ -23,6 +24,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   hairlod::add_batch_command(app);
   hairlod::add_compare_collision_command(app);
+  hairlod::add_ccd_benchmark_command(app);
   hairlod::add_hair_textures_command(app);
   hairlod::add_inspect_command(app);
   hairlod::add_preprocess_command(app);

@@ -1,6 +1,7 @@
 # hairlod_collision: our own collision methods, on Eigen alone (and
 # header-only geometry types): the simulator's physics links only this.
 add_library(hairlod_collision STATIC
+  collision/ccd.cpp
   collision/hair_broad_phase.cpp
   collision/point_scalp.cpp
   collision/rough_rectangles.cpp

@@ -4,6 +4,7 @@ include(GoogleTest)
 
 add_executable(hairlod_tests
   src/collision/test_approximate_point_scalp.cpp
+  src/collision/test_ccd.cpp
   src/collision/test_exact_agreement.cpp
   src/collision/test_hair_broad_phase.cpp
   src/collision/test_point_scalp.cpp

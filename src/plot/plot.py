@@ -8,6 +8,7 @@
   plot.py stability SUMMARY.json MAP.png ACCURACY.png
                                              stable/unstable map per integrator; error against cost
   plot.py lod PLAN.json OUT.png              LOD plan: image error against cost per camera sample
+  plot.py ccd SUMMARY.json OUT.png           CCD benchmark: ns a query against false positives per file
 """
 import json
 import sys
@@ -271,8 +272,37 @@ def lod(plan_path, out_path):
     fig.savefig(out_path, dpi=110)
 
 
+def ccd(summary_path, out_path):
+    """Per file of the CCD benchmark and method: ns a query against false positives; false negatives marked."""
+    s = json.load(open(summary_path))
+    fig, axes = plt.subplots(1, 2, figsize=(12, 4.5))
+    colours = {"hairlod": "#2471a3", "hairlod_doubles": "#7f8c8d"}
+    for ax, kind in zip(axes, ["edge-edge", "vertex-face"]):
+        for method, colour in colours.items():
+            rows = [r for r in s["files"] if r["kind"] == kind and r["method"] == method]
+            t = s["totals"][method][kind]
+            ax.scatter([r["ns_per_query"] for r in rows], [r["fp"] for r in rows], color=colour, s=30,
+                       label=f"{method}: {t['fn']} FN, {t['fp']} FP, median file {t['median_file_ns_per_query'] / 1e3:.1f} us")
+            for r in rows:
+                if r["fn"] > 0:
+                    ax.scatter(r["ns_per_query"], r["fp"], marker="x", color="#c0392b", s=80)
+                if method == "hairlod":
+                    ax.annotate(r["file"].split("/")[0], (r["ns_per_query"], r["fp"]), fontsize=6, xytext=(3, 3),
+                                textcoords="offset points")
+        ax.set_xscale("log")
+        ax.set_xlabel("ns a query (mean over the file)")
+        ax.set_ylabel("false positives in the file")
+        ax.set_title(f"{kind}", fontsize=9)
+        ax.legend(fontsize=7)
+        ax.grid(alpha=0.3)
+    fig.suptitle("CCD on the CCD benchmark's files, against its exact truth (red x: a file with false negatives)",
+                 fontsize=10)
+    fig.tight_layout()
+    fig.savefig(out_path, dpi=110)
+
+
 def main(argv):
-    commands = {"roots-study": (roots_study, 2), "quality": (quality, 2), "collision": (collision, 3),
+    commands = {"roots-study": (roots_study, 2), "quality": (quality, 2), "collision": (collision, 3), "ccd": (ccd, 2),
                 "stability": (stability, 3), "lod": (lod, 2)}
     if len(argv) < 2 or argv[1] not in commands or len(argv) != 2 + commands[argv[1]][1]:
         print(__doc__, file=sys.stderr)

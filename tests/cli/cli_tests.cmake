@@ -165,6 +165,21 @@ cli_test(bad_compare_collision.missing 2 "no_such_package.*no head.glb" 10
          ${SCALP} compare-collision --package ${PKG}/no_such_package --out ${PKG}/collision_missing)
 set_tests_properties(cli.bad_compare_collision.missing PROPERTIES ENVIRONMENT "EXPECT_ABSENT=${PKG}/collision_missing")
 
+# ccd-benchmark: the benchmark part's unit tests (every file written, no false negative), and bad
+# input: a folder that is not there, a file outside the benchmark's layout, a broken row.
+cli_test(ccd_benchmark.unit_tests 0 "hairlod edge-edge: 54 queries, 0 false negatives.*hairlod vertex-face: 125 queries, 0 false negatives.*wrote" 120
+         ${SCALP} ccd-benchmark --queries ${HAIRLOD_ASSETS_DEFAULT}/ccd/unit-tests --out ${PKG}/ccd --min-timing-s 0)
+cli_test(bad_ccd_benchmark.missing 2 "no_such_folder: not a folder" 10
+         ${SCALP} ccd-benchmark --queries ${PKG}/no_such_folder --out ${PKG}/ccd_missing)
+cli_test(bad_ccd_benchmark.layout 2 "not under a vertex-face or edge-edge folder" 10
+         ${SCALP} ccd-benchmark --queries ${BAD}/ccd --out ${PKG}/ccd_layout)
+cli_test(bad_ccd_benchmark.row 2 "data.csv:2: not a rational: 0/x" 10
+         ${SCALP} ccd-benchmark --queries ${BAD}/ccd_row --out ${PKG}/ccd_row)
+foreach(t missing layout row)
+  set_tests_properties(cli.bad_ccd_benchmark.${t} PROPERTIES FIXTURES_REQUIRED bad_inputs
+                       ENVIRONMENT "EXPECT_ABSENT=${PKG}/ccd_${t}")
+endforeach()
+
 # hairsim: a small scene run (frames, index, a render), bad scenes, the two
 # benchmarks in their quick forms.
 foreach(scene small lod bad_key no_package)

@@ -10,6 +10,10 @@ printf 'v 0 0 0\nv 1 0 0\nv 0 inf 0\nf 1 2 3\n' > "$dir/inf.obj"
 printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\n' > "$dir/point_cloud.obj"
 printf 'ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nend_header\n0 0 0\n1 0 0\n0 1 0\n' > "$dir/point_cloud.ply"
 printf 'ply\nformat binary_little_endian 1.0\nelement vertex 99999999999\nproperty float x\nproperty float y\nproperty float z\nelement face 10\nproperty list uchar int vertex_indices\nend_header\n' > "$dir/hostile.ply"
+# CCD benchmark query files: one outside the benchmark's layout, one with a broken row.
+mkdir -p "$dir/ccd/loose" "$dir/ccd_row/edge-edge"
+printf '1,1,0,1,0,1,0\n' > "$dir/ccd/loose/data.csv"
+printf '1,1,0,1,0,1,0\n1,1,0,x,0,1,0\n' > "$dir/ccd_row/edge-edge/data.csv"
 # The synthetic head cut off inside its vertex list, mid-line.
 head -c $(( $(stat -c %s "$head") * 2 / 5 )) "$head" > "$dir/truncated.obj"
 
