@@ -5,8 +5,10 @@
 // pose(t + dt), resolves hair-hair contacts (before the integrator, so the
 // step's own constraints, follow-the-leader's lengths, have the last word,
 // as the paper's response changes the net force before it integrates), then
-// takes one step of the integrator with its scalp contacts, and last solves
-// hair contacts and lengths together for up to `contact_passes` rounds.
+// takes one step of the integrator with its scalp contacts. With
+// contact_passes > 0 the response before the step is not run: the step's
+// own hair pairs are solved after it, with the lengths, in up to that many
+// rounds (contact_passes.h).
 #include <functional>
 #include <optional>
 
@@ -29,7 +31,9 @@ struct StepperSetup {
 };
 
 struct FrameStats {
-  int scalp_contacts = 0, hair_pairs = 0;  // found before the substeps' integrator steps (not in the passes)
+  // hair_pairs: found before the substeps' integrator steps, or with contact
+  // passes after them (under the tolerance, before the rounds).
+  int scalp_contacts = 0, hair_pairs = 0;
   // frame(): the close pairs its last substep found: after the integrator
   // step when contact passes run (the pairs they resolve), before it otherwise.
   int last_hair_pairs = 0;
