@@ -40,15 +40,15 @@ FileRow run_ours(const CcdQueryFile& f, const CcdParams& p, double min_s) {
     r.capped += c.capped;
   }
   long runs = 0;
-  int contacts = 0;  // kept, so the loop is not optimised away
+  volatile int contacts = 0;  // read back, so the loop is not optimised away
   const auto start = Clock::now();
   double s = 0;
   do {
-    for (size_t i = 0; i < f.size(); ++i) contacts += one(i).contact;
+    for (size_t i = 0; i < f.size(); ++i) contacts = contacts + one(i).contact;
     ++runs;
     s = std::chrono::duration<double>(Clock::now() - start).count();
   } while (s < min_s);
-  r.ns_per_query = 1e9 * s / double(runs * long(f.size()) + (contacts < 0));
+  r.ns_per_query = 1e9 * s / double(runs * long(f.size()));
   return r;
 }
 
@@ -71,8 +71,8 @@ void add_ccd_benchmark_command(CLI::App& app) {
       "Continuous collision (vertex-face, edge-edge; src/collision/ccd.h) on the public CCD benchmark's\n"
       "query files (Wang et al. 2021): every CSV under DIR, parsed as exact rationals and rounded to\n"
       "doubles, each answer against the file's exact truth; ours with exact corners and in doubles only.\n"
-      "Writes DIR/results.csv (per file and method:\n"
-      "true/false positives and negatives, ns a query), summary.json and speed_vs_false_positives.png.");
+      "Writes DIR/results.csv (per file and method: true/false positives and negatives, ns a query),\n"
+      "summary.json and speed_vs_false_positives.png.");
   cmd->add_option("--queries", o->queries, "A folder of the benchmark's CSVs (e.g. ../shared/assets/ccd)")->required();
   cmd->add_option("--out", o->out, "Output folder")->required();
   cmd->add_option("--tolerance", o->params.tolerance_m, "Our CCD's tolerance: the accepted box's image size")

@@ -17,9 +17,7 @@ void restore_lengths(HairState& s, const ScalpContact* scalp, const ScalpContact
     const Eigen::Vector3d d = s.x[i] - s.x[i - 1];
     const double len = d.norm();
     s.x[i] = s.x[i - 1] + s.rest_length_m * (len > 0 ? Eigen::Vector3d(d / len) : Eigen::Vector3d(0, -1, 0));
-    if (!scalp) continue;
-    const Eigen::Vector3d start = segment_start(s, end_poses.pose1, i);
-    keep_outside_at_length(*scalp, end_poses, s.x[i - 1], s.rest_length_m, s.x[i], &start);
+    if (scalp) keep_mass_outside(*scalp, end_poses, s, i);
   }
 }
 

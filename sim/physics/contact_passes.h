@@ -19,7 +19,8 @@
 // lengths move back a little above the tolerance. Positions only: velocities
 // keep the step's. Strands in parallel for step 2; the answer does not depend
 // on the thread count. Measured in results/accuracy/: dense hair needs many
-// rounds (the demo's 300 strands 60 to 100 a step to converge).
+// rounds (the demo's 300 strands 68 to 100 a step to converge, in a trial
+// without a cap).
 #include "collision/hair_broad_phase.h"
 #include "sim/physics/integrators.h"
 

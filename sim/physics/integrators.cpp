@@ -234,12 +234,8 @@ int ftl_strands(HairState& s, const StepInputs& in, StepScratch& w, int first, i
       ++contacts;
       put_outside(surface, normal, predicted[i]);
       s.x[i] = restore(i);
-      if (in.keep_lengths) {
-        const Vec3 from = segment_start(s, in.pose1, i);
-        keep_outside_at_length(*in.scalp, end_poses, s.x[i - 1], s.rest_length_m, s.x[i], &from);
-      } else {
-        push_out_of_scalp(*in.scalp, end_poses, p, s.x[i - 1], s.x[i], nullptr, true);
-      }
+      if (in.keep_lengths) keep_mass_outside(*in.scalp, end_poses, s, i);
+      else push_out_of_scalp(*in.scalp, end_poses, p, s.x[i - 1], s.x[i], nullptr, true);
     }
   // v_i = (x_i - x_prev_i) / dt - damping * d_{i+1} / dt, d = the child's correction.
   for (int k = first; k < first + count; ++k)

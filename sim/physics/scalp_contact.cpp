@@ -142,28 +142,37 @@ bool clear_fallback(const ScalpContact& scalp, const ScalpContact::StepPoses& en
   Eigen::Vector3d out = x, back = x;
   put_outside(surface, n, out, true), put_outside(surface, n, back);
   const Eigen::Vector3d along = start + std::max(0.0, (surface - start).norm() - kSkin_m) * d;
+  Eigen::Vector3d s2, n2;
+  const auto take_if_clear = [&](const Eigen::Vector3d& c) {
+    if (scalp.reached(end_poses, start, c, s2, n2)) return false;
+    x = c;
+    return true;
+  };
   const auto at_length = [&](const Eigen::Vector3d& dir) {
     return dir.norm() > 0 ? Eigen::Vector3d(parent + length_m * dir.normalized()) : parent;
   };
-  std::vector<Eigen::Vector3d> kept = {at_length(out - parent), at_length(back - parent), at_length(along - parent),
-                                       at_length(d + n), at_length(n)};
-  std::array<Eigen::Vector3d, 26> around;
-  int k = 0;
-  for (int i = -1; i <= 1; ++i)
-    for (int j = -1; j <= 1; ++j)
-      for (int l = -1; l <= 1; ++l)
-        if (i || j || l) around[size_t(k++)] = Eigen::Vector3d(i, j, l).normalized();
+  for (const Eigen::Vector3d& dir : {Eigen::Vector3d(out - parent), Eigen::Vector3d(back - parent),
+                                     Eigen::Vector3d(along - parent), Eigen::Vector3d(d + n), n})
+    if (take_if_clear(at_length(dir))) return true;
+  static const std::array<Eigen::Vector3d, 26> kAround = [] {
+    std::array<Eigen::Vector3d, 26> a;
+    int k = 0;
+    for (int i = -1; i <= 1; ++i)
+      for (int j = -1; j <= 1; ++j)
+        for (int l = -1; l <= 1; ++l)
+          if (i || j || l) a[size_t(k++)] = Eigen::Vector3d(i, j, l).normalized();
+    return a;
+  }();
+  std::array<Eigen::Vector3d, 26> around = kAround;
   std::sort(around.begin(), around.end(), [&](const auto& a, const auto& b) { return a.dot(d) > b.dot(d); });
-  for (const Eigen::Vector3d& dir : around) kept.push_back(at_length(dir));
-  Eigen::Vector3d s2, n2;
-  for (const Eigen::Vector3d& c : kept)
-    if (!scalp.reached(end_poses, start, c, s2, n2)) return x = c, true;
+  for (const Eigen::Vector3d& dir : around)
+    if (take_if_clear(at_length(dir))) return true;
   std::array<Eigen::Vector3d, 3> shorter = {out, back, along};
   const auto error = [&](const Eigen::Vector3d& y) { return std::abs((y - parent).norm() - length_m); };
   std::sort(shorter.begin(), shorter.end(), [&](const auto& a, const auto& b) { return error(a) < error(b); });
-  x = start;
   for (const Eigen::Vector3d& c : shorter)
-    if (!scalp.reached(end_poses, start, c, s2, n2)) return x = c, false;
+    if (take_if_clear(c)) return false;
+  x = start;
   return false;
 }
 

@@ -101,6 +101,14 @@ inline Eigen::Vector3d segment_start(const HairState& s, const Eigen::Isometry3d
   return s.x[parent] + kSkin_m * (pose.linear() * s.normal_head[parent / size_t(s.masses_per_strand)]);
 }
 
+// Non-root mass i of s kept outside at rest length from its parent, its
+// segment tested from segment_start (the head at its end pose).
+inline int keep_mass_outside(const ScalpContact& scalp, const ScalpContact::StepPoses& end_poses, HairState& s,
+                             size_t i) {
+  const Eigen::Vector3d start = segment_start(s, end_poses.pose1, i);
+  return keep_outside_at_length(scalp, end_poses, s.x[i - 1], s.rest_length_m, s.x[i], &start);
+}
+
 // The projection response after a step from x_prev, for every non-root
 // mass. Returns the number of masses that touched.
 int project_out_of_scalp(HairState& s, const std::vector<Eigen::Vector3d>& x_prev, const HairPhysics& p,

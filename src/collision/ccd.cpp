@@ -66,8 +66,8 @@ struct Primitives {
       int point;
       double w;
     };
-    const std::array<Term, 7> vf = {{{0, 1}, {1, -1}, {1, u}, {1, v}, {2, -u}, {3, -v}, {0, 0}}};
-    const std::array<Term, 7> ee = {{{0, 1}, {0, -u}, {1, u}, {2, -1}, {2, v}, {3, -v}, {0, 0}}};
+    const std::array<Term, 6> vf = {{{0, 1}, {1, -1}, {1, u}, {1, v}, {2, -u}, {3, -v}}};
+    const std::array<Term, 6> ee = {{{0, 1}, {0, -u}, {1, u}, {2, -1}, {2, v}, {3, -v}}};
     Expansion x;
     x.add(-offset);
     for (const Term& term : vertex_face ? vf : ee) {
@@ -97,7 +97,7 @@ CcdResult solve(const Primitives& q, const CcdParams& p) {
   // The rounding bound per axis: 128 ulps of the largest coordinate on it.
   Vec3 largest = Vec3::Zero();
   for (const MovingPoint& m : q.m) largest = largest.cwiseMax(m.t0.cwiseAbs()).cwiseMax(m.t1.cwiseAbs());
-  const Vec3 reach = Vec3::Constant(p.separation_m) + 128 * std::ldexp(1.0, -52) * largest;
+  const Vec3 rounding = 128 * std::ldexp(1.0, -52) * largest, reach = Vec3::Constant(p.separation_m) + rounding;
   Vec3 lo_a, hi_a, lo_b, hi_b;
   q.swept_boxes(lo_a, hi_a, lo_b, hi_b);
   for (int k = 0; k < 3; ++k)
@@ -121,20 +121,18 @@ CcdResult solve(const Primitives& q, const CcdParams& p) {
     Vec3 lo = f[0], hi = f[0];
     for (const Vec3& y : f) lo = lo.cwiseMin(y), hi = hi.cwiseMax(y);
     if ((lo.array() > reach.array()).any() || (hi.array() < -reach.array()).any()) continue;
-    // Where only the rounding bound kept the box, its corners decide exactly.
+    // Where only the rounding bound kept the box (a side of axis k within it of the separation), its
+    // corners decide exactly: all beyond the separation on that side drops it.
+    const auto beyond_exactly = [&](int k, double side) {
+      if ((side > 0 ? lo[k] : -hi[k]) <= p.separation_m - rounding[k]) return false;
+      for (int c = 0; c < 8; ++c)
+        if (side * q.exact_sign(k, c & 1 ? b.t1 : b.t0, c & 2 ? b.u1 : b.u0, c & 4 ? b.v1 : b.v0,
+                                side * p.separation_m) <= 0)
+          return false;
+      return true;
+    };
     bool excluded = false;
-    for (int k = 0; k < 3 && !excluded && p.exact_corners; ++k)
-      for (const double side : {1.0, -1.0}) {
-        if (side * (side > 0 ? lo[k] : hi[k]) <= p.separation_m - (reach[k] - p.separation_m)) continue;
-        bool all_beyond = true;
-        for (int c = 0; c < 8 && all_beyond; ++c)
-          all_beyond = side * q.exact_sign(k, c & 1 ? b.t1 : b.t0, c & 2 ? b.u1 : b.u0, c & 4 ? b.v1 : b.v0,
-                                           side * p.separation_m) > 0;
-        if (all_beyond) {
-          excluded = true;
-          break;
-        }
-      }
+    for (int k = 0; k < 3 && p.exact_corners && !excluded; ++k) excluded = beyond_exactly(k, 1) || beyond_exactly(k, -1);
     if (excluded) continue;
     if (((hi - lo).array() < p.tolerance_m).all()) {
       r.contact = true, r.toi_s = b.t0;

@@ -2,14 +2,35 @@
 
 #include <algorithm>
 #include <cmath>
-
-#include <map>
-#include <utility>
+#include <unordered_map>
 
 #include "collision/segment_triangle.h"
 #include "geometry/closest_on_triangle.h"
+#include "geometry/mesh_topology.h"
 
 namespace hairlod {
+namespace {
+
+// Per thread, the query that last tested each face: a fresh stamp per query, and the count only
+// rises, so a stamp left by another query (or another surface) never matches this one. True the
+// first time face f is offered to the current query.
+struct FaceStamps {
+  std::vector<long long> seen;
+  long long query = 0;
+  static FaceStamps& begin_query(size_t faces) {
+    thread_local FaceStamps t;
+    if (t.seen.size() < faces) t.seen.resize(faces, -1);
+    ++t.query;
+    return t;
+  }
+  bool first_time(int f) {
+    if (seen[size_t(f)] == query) return false;
+    seen[size_t(f)] = query;
+    return true;
+  }
+};
+
+}  // namespace
 
 SurfaceCrossings::SurfaceCrossings(const TriMesh& surface, double cell_m) {
   std::vector<Eigen::AlignedBox3d> boxes;
@@ -31,16 +52,18 @@ SurfaceCrossings::SurfaceCrossings(const TriMesh& surface, double cell_m) {
   }
   grid_ = build_face_grid(boxes, cell_m);
   // The border: edges of one face, and their vertices.
-  std::map<std::pair<int, int>, int> uses;
+  std::unordered_map<unsigned long long, int> uses;
   for (const Eigen::Vector3i& f : surface.faces)
-    for (int k = 0; k < 3; ++k) ++uses[std::minmax(f[k], f[(k + 1) % 3])];
+    for (int k = 0; k < 3; ++k) ++uses[undirected_edge_key(f[k], f[(k + 1) % 3])];
+  const auto on_border = [&](const Eigen::Vector3i& f, int k) { return uses[undirected_edge_key(f[k], f[(k + 1) % 3])] == 1; };
   std::vector<char> border_vertex(surface.vertices.size(), 0);
-  for (const auto& [edge, count] : uses)
-    if (count == 1) border_vertex[size_t(edge.first)] = border_vertex[size_t(edge.second)] = 1;
+  for (const Eigen::Vector3i& f : surface.faces)
+    for (int k = 0; k < 3; ++k)
+      if (on_border(f, k)) border_vertex[size_t(f[k])] = border_vertex[size_t(f[(k + 1) % 3])] = 1;
   for (const Eigen::Vector3i& f : surface.faces) {
     unsigned char bits = 0;
     for (int k = 0; k < 3; ++k) {
-      if (uses[std::minmax(f[k], f[(k + 1) % 3])] == 1) bits |= 1u << (kEdge + k);
+      if (on_border(f, k)) bits |= 1u << (kEdge + k);
       if (border_vertex[size_t(f[k])]) bits |= 1u << k;
     }
     border_.push_back(bits);
@@ -63,12 +86,7 @@ int SurfaceCrossings::crossings(const Eigen::Vector3d& p, const Eigen::Vector3d&
     t0 = std::max(t0, lo), t1 = std::min(t1, hi);
   }
   if (t0 > t1) return 0;
-  // Per thread, the query that last tested each face: the count only rises, so a stamp left by another
-  // query (or another surface) never matches this one.
-  thread_local std::vector<long long> seen;
-  thread_local long long query = 0;
-  if (seen.size() < planes_.size()) seen.resize(planes_.size(), -1);
-  ++query;
+  FaceStamps& stamps = FaceStamps::begin_query(planes_.size());
   std::vector<double> hits;
   const Eigen::Vector3d start = a + t0 * d;
   Eigen::Vector3i cell, step;
@@ -84,8 +102,7 @@ int SurfaceCrossings::crossings(const Eigen::Vector3d& p, const Eigen::Vector3d&
     const int c = grid_.cell(cell.x(), cell.y(), cell.z());
     for (int i = grid_.first[size_t(c)]; i < grid_.first[size_t(c) + 1]; ++i) {
       const int f = grid_.faces[size_t(i)];
-      if (seen[size_t(f)] == query) continue;
-      seen[size_t(f)] = query;
+      if (!stamps.first_time(f)) continue;
       const double t = segment_triangle_contact(p, q, planes_[size_t(f)]);
       if (t >= 0) hits.push_back(t);
     }
@@ -104,10 +121,7 @@ int SurfaceCrossings::crossings(const Eigen::Vector3d& p, const Eigen::Vector3d&
 
 bool SurfaceCrossings::beside_border(const Eigen::Vector3d& p) const {
   if (planes_.empty()) return false;
-  thread_local std::vector<long long> seen;
-  thread_local long long query = 0;
-  if (seen.size() < planes_.size()) seen.resize(planes_.size(), -1);
-  ++query;
+  FaceStamps& stamps = FaceStamps::begin_query(planes_.size());
   double best = INFINITY;
   int best_feature = kFace, best_face = -1;
   // Boxes of growing half-width r around p: every face within r of p has its box in the box's cells,
@@ -121,8 +135,7 @@ bool SurfaceCrossings::beside_border(const Eigen::Vector3d& p) const {
             const int c = grid_.cell(i, j, k);
             for (int e = grid_.first[size_t(c)]; e < grid_.first[size_t(c) + 1]; ++e) {
               const int f = grid_.faces[size_t(e)];
-              if (seen[size_t(f)] == query) continue;
-              seen[size_t(f)] = query;
+              if (!stamps.first_time(f)) continue;
               const TrianglePlanes& t = planes_[size_t(f)];
               const Closest q = closest_on_triangle(p, t.v[0], t.v[1], t.v[2]);
               const double d = (q.point - p).norm();

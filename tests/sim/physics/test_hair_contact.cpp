@@ -157,5 +157,7 @@ TEST(HairContact, ContactPassesSeparateLayeredStrandsAndKeepTheirLengths) {
   EXPECT_EQ(under(s), 0u);
   EXPECT_LT(all.rounds, 40);  // stopped when none was left
   for (size_t i = 1; i < s.x.size(); ++i)
-    if (!s.is_root(i)) EXPECT_NEAR((s.x[i] - s.x[i - 1]).norm(), 0.003, 1e-12) << i;
+    if (!s.is_root(i)) {
+      EXPECT_NEAR((s.x[i] - s.x[i - 1]).norm(), 0.003, 1e-12) << i;
+    }
 }
