@@ -276,13 +276,16 @@ def ccd(summary_path, out_path):
     """Per file of the CCD benchmark and method: ns a query against false positives; false negatives marked."""
     s = json.load(open(summary_path))
     fig, axes = plt.subplots(1, 2, figsize=(12, 4.5))
-    colours = {"hairlod": "#2471a3", "hairlod_doubles": "#7f8c8d"}
+    colours = {"hairlod": "#2471a3", "hairlod_doubles": "#7f8c8d", "fcl_polynomial": "#e67e22",
+               "fcl_conservative_advancement": "#8e44ad"}
     for ax, kind in zip(axes, ["edge-edge", "vertex-face"]):
         for method, colour in colours.items():
-            rows = [r for r in s["files"] if r["kind"] == kind and r["method"] == method]
+            rows = [r for r in s["files"] if r["kind"] == kind and r["method"] == method and r["queries_fit"] > 0]
             t = s["totals"][method][kind]
+            fit = "" if t["queries_fit"] == t["queries"] else f" ({t['queries_fit']} of {t['queries']} fit)"
             ax.scatter([r["ns_per_query"] for r in rows], [r["fp"] for r in rows], color=colour, s=30,
-                       label=f"{method}: {t['fn']} FN, {t['fp']} FP, median file {t['median_file_ns_per_query'] / 1e3:.1f} us")
+                       label=f"{method}{fit}: {t['fn']} FN, {t['fp']} FP, median file "
+                             f"{t['median_file_ns_per_query'] / 1e3:.2f} us")
             for r in rows:
                 if r["fn"] > 0:
                     ax.scatter(r["ns_per_query"], r["fp"], marker="x", color="#c0392b", s=80)
