@@ -105,6 +105,8 @@ void add_ccd_benchmark_command(CLI::App& app) {
   cmd->add_option("--out", o->out, "Output folder")->required();
   cmd->add_option("--tolerance", o->params.tolerance_m, "Our CCD's tolerance: the accepted box's image size")
       ->check(CLI::Range(1e-15, 1.0))->capture_default_str();
+  cmd->add_option("--max-boxes", o->params.max_boxes, "Our CCD's cap on boxes a query: then contact is answered, counted as capped")
+      ->check(CLI::Range(1L, 1000000000L))->capture_default_str();
   cmd->add_option("--separation", o->params.separation_m, "A gap this small counts as contact (the minimum-separation variant)")
       ->check(CLI::Range(0.0, 1.0))->capture_default_str();
   cmd->add_option("--min-timing-s", o->min_timing_s, "Each file's timing loop runs at least this long")

@@ -1,5 +1,6 @@
 #include "collision/ccd.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -11,10 +12,13 @@ namespace {
 
 using Vec3 = Eigen::Vector3d;
 
-// A box of parameters: t in [t0, t1], u in [u0, u1], v in [v0, v1].
+// A box of parameters: t in [t0, t1], u in [u0, u1], v in [v0, v1]; splits: since [0, 1]^3.
 struct Box {
   double t0, t1, u0, u1, v0, v1;
+  int splits = 0;
 };
+constexpr int kExactEverySplits = 24;
+
 struct LaterFirst {
   bool operator()(const Box& a, const Box& b) const { return a.t0 > b.t0; }  // a min-heap on t0
 };
@@ -92,6 +96,78 @@ struct Primitives {
   }
 };
 
+// The coplanarity cubic, the filter on time. A gap of 0 needs the four points coplanar:
+// det(t) = e1 . (e2 x e3) = 0, e_i = x_i(t) - x_0(t); a gap within a separation d needs
+// |det(t)| <= d |e_a(t)| |e_b(t)| (e_a, e_b the triangle's two edges from a, or the two edges:
+// |det| is their cross product's length times the distance of p from the plane, or of the two
+// lines). det is a cubic in t; its Bernstein coefficients over [0, 1] are means of determinants
+// of the corner differences, computed with a bound on their rounding (32 eps of the permanent:
+// the differences round by at most eps each, Shewchuk's orient3d bound is 7 eps, the means 2).
+// The times where det may vanish within that bound (plus d L_a L_b, each length at most its
+// larger end value) are kept; de Casteljau halves a piece while some coefficient is beyond the
+// band, down to 2^-max_depth, each halving adding 4 eps of the largest coefficient to the bound.
+double det3(const Vec3& a, const Vec3& b, const Vec3& c) { return a.dot(b.cross(c)); }
+double permanent3(const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 x = a.cwiseAbs(), y = b.cwiseAbs(), z = c.cwiseAbs();
+  return x[0] * (y[1] * z[2] + y[2] * z[1]) + x[1] * (y[0] * z[2] + y[2] * z[0]) + x[2] * (y[0] * z[1] + y[1] * z[0]);
+}
+
+// The intervals of [0, 1] where the primitives may come within `separation`, in time order.
+std::vector<std::pair<double, double>> coplanar_times(const Primitives& q, double separation) {
+  constexpr double eps = 0x1p-53;
+  constexpr int max_depth = 20;
+  std::array<std::array<Vec3, 2>, 3> d;  // d[i][s]: x_{i+1} - x_0 at t = s
+  for (size_t i = 0; i < 3; ++i)
+    d[i] = {q.m[i + 1].t0 - q.m[0].t0, q.m[i + 1].t1 - q.m[0].t1};
+  std::array<double, 4> bernstein{};
+  double permanent_max = 0;
+  std::array<double, 4> permanent{};
+  for (unsigned mask = 0; mask < 8; ++mask) {  // bit i: factor i at t = 1; coefficient k: k factors at 1
+    const size_t k = size_t(__builtin_popcount(mask));
+    const Vec3 &x = d[0][mask & 1], &y = d[1][(mask >> 1) & 1], &z = d[2][(mask >> 2) & 1];
+    bernstein[k] += det3(x, y, z), permanent[k] += permanent3(x, y, z);
+  }
+  for (size_t k = 1; k < 3; ++k) bernstein[k] /= 3, permanent[k] /= 3;
+  for (const double x : permanent) permanent_max = std::max(permanent_max, x);
+  double band = 32 * eps * permanent_max;
+  if (separation > 0) {
+    const auto longest = [](const MovingPoint& from, const MovingPoint& to) {
+      return std::max((to.t0 - from.t0).norm(), (to.t1 - from.t1).norm());
+    };
+    const double la = q.vertex_face ? longest(q.m[1], q.m[2]) : longest(q.m[0], q.m[1]);
+    const double lb = q.vertex_face ? longest(q.m[1], q.m[3]) : longest(q.m[2], q.m[3]);
+    band += separation * la * lb * (1 + 1e-12);
+  }
+  double largest = 0;
+  for (const double x : bernstein) largest = std::max(largest, std::abs(x));
+  struct Piece {
+    double t0, t1;
+    std::array<double, 4> b;
+    int depth;
+  };
+  std::vector<std::pair<double, double>> times;
+  std::vector<Piece> stack = {{0, 1, bernstein, 0}};
+  while (!stack.empty()) {
+    const Piece c = stack.back();
+    stack.pop_back();
+    const double slack = band * (1 + 1e-12) + 4 * eps * c.depth * largest;
+    const auto [lo, hi] = std::minmax_element(c.b.begin(), c.b.end());
+    if (*lo > slack || *hi < -slack) continue;  // det keeps one sign here: no contact
+    if (c.depth == max_depth || (*lo >= -slack && *hi <= slack)) {  // no half of it could be dropped
+      if (!times.empty() && times.back().second == c.t0) times.back().second = c.t1;
+      else times.push_back({c.t0, c.t1});
+      continue;
+    }
+    const auto& x = c.b;
+    const double m01 = 0.5 * (x[0] + x[1]), m12 = 0.5 * (x[1] + x[2]), m23 = 0.5 * (x[2] + x[3]);
+    const double m012 = 0.5 * (m01 + m12), m123 = 0.5 * (m12 + m23), mid = 0.5 * (m012 + m123);
+    const double tm = 0.5 * (c.t0 + c.t1);
+    stack.push_back({tm, c.t1, {mid, m123, m23, x[3]}, c.depth + 1});
+    stack.push_back({c.t0, tm, {x[0], m01, m012, mid}, c.depth + 1});  // the earlier half first
+  }
+  return times;
+}
+
 CcdResult solve(const Primitives& q, const CcdParams& p) {
   CcdResult r;
   // The rounding bound per axis: 128 ulps of the largest coordinate on it.
@@ -104,7 +180,7 @@ CcdResult solve(const Primitives& q, const CcdParams& p) {
     if (lo_a[k] > hi_b[k] + reach[k] || lo_b[k] > hi_a[k] + reach[k]) return r;
 
   std::priority_queue<Box, std::vector<Box>, LaterFirst> boxes;
-  boxes.push({0, 1, 0, 1, 0, 1});
+  for (const auto& [t0, t1] : coplanar_times(q, p.separation_m)) boxes.push({t0, t1, 0, 1, 0, 1});
   std::array<Vec3, 4> x0, x1;
   std::array<Vec3, 8> f;
   while (!boxes.empty()) {
@@ -122,7 +198,8 @@ CcdResult solve(const Primitives& q, const CcdParams& p) {
     for (const Vec3& y : f) lo = lo.cwiseMin(y), hi = hi.cwiseMax(y);
     if ((lo.array() > reach.array()).any() || (hi.array() < -reach.array()).any()) continue;
     // Where only the rounding bound kept the box (a side of axis k within it of the separation), its
-    // corners decide exactly: all beyond the separation on that side drops it.
+    // corners decide exactly: all beyond the separation on that side drops it. That costs about a
+    // microsecond a corner, so it runs on a box about to be accepted and every few splits.
     const auto beyond_exactly = [&](int k, double side) {
       if ((side > 0 ? lo[k] : -hi[k]) <= p.separation_m - rounding[k]) return false;
       for (int c = 0; c < 8; ++c)
@@ -131,10 +208,12 @@ CcdResult solve(const Primitives& q, const CcdParams& p) {
           return false;
       return true;
     };
+    const bool small = ((hi - lo).array() < p.tolerance_m).all();
     bool excluded = false;
-    for (int k = 0; k < 3 && p.exact_corners && !excluded; ++k) excluded = beyond_exactly(k, 1) || beyond_exactly(k, -1);
+    if (p.exact_corners && (small || b.splits % kExactEverySplits == 0))
+      for (int k = 0; k < 3 && !excluded; ++k) excluded = beyond_exactly(k, 1) || beyond_exactly(k, -1);
     if (excluded) continue;
-    if (((hi - lo).array() < p.tolerance_m).all()) {
+    if (small) {
       r.contact = true, r.toi_s = b.t0;
       return r;
     }
@@ -148,6 +227,7 @@ CcdResult solve(const Primitives& q, const CcdParams& p) {
         }
     const int d = int(std::max_element(spread.begin(), spread.end()) - spread.begin());
     Box lower = b, upper = b;
+    lower.splits = upper.splits = b.splits + 1;
     if (d == 0) lower.t1 = upper.t0 = 0.5 * (b.t0 + b.t1);
     else if (d == 1) lower.u1 = upper.u0 = 0.5 * (b.u0 + b.u1);
     else lower.v1 = upper.v0 = 0.5 * (b.v0 + b.v1);

@@ -37,7 +37,11 @@
 //   - a query that needs more than max_boxes boxes stops and answers
 //     contact (conservative), counted in CcdResult::capped.
 // Filters first: the swept primitives' bounding boxes, grown by the
-// separation and the rounding bound.
+// separation and the rounding bound; then the coplanarity cubic (a contact
+// needs the four points coplanar, within the separation nearly so): only the
+// times where its Bernstein form, with a bound on its rounding, may vanish
+// start boxes. Exact corners run on a box about to be accepted and every
+// 24 splits, not on every box (each costs about a microsecond).
 #include <Eigen/Core>
 
 namespace hairlod {
@@ -57,8 +61,8 @@ struct EdgeEdgeQuery {
 
 struct CcdParams {
   double separation_m = 0;    // a gap this small (Euclidean) counts as contact
-  double tolerance_m = 1e-9;  // the accepted box's image size (the false positives' distance, with the above)
-  long max_boxes = 1000000;   // then contact is answered
+  double tolerance_m = 1e-6;  // the accepted box's image size (the false positives' distance, with the above)
+  long max_boxes = 10000;     // then contact is answered (unproven, counted in CcdResult::capped)
   // A box that only the rounding bound keeps is decided from its corners' exact values (exact
   // expansion arithmetic on the doubles); false: kept, as Tight-Inclusion does (the baseline).
   bool exact_corners = true;

@@ -59,6 +59,26 @@ TEST(Ccd, TwoEdgesMeetWhenOnePassesTheOther) {
   EXPECT_FALSE(edge_edge_ccd(q).contact);
 }
 
+// The coplanarity filter keeps motion that stays in one plane: a vertex sliding in the
+// triangle's plane enters it where it crosses the edge x = 0 (t = 0.25), and an edge sliding
+// along the other's line meets it end to end (t = 0.5); each beside its miss.
+TEST(Ccd, MotionInOnePlaneIsNotFilteredOut) {
+  VertexFaceQuery vf{moving({-0.5, 0, 0.2}, {1.5, 0, 0.2}), still({0, 0, 0}), still({1, 0, 0}), still({0, 0, 1})};
+  CcdResult r = vertex_face_ccd(vf);
+  ASSERT_TRUE(r.contact);
+  EXPECT_LE(r.toi_s, 0.25);
+  EXPECT_GT(r.toi_s, 0.25 - 1e-6);
+  vf.p = moving({-0.5, 0, 1.2}, {1.5, 0, 1.2});  // beyond the corner at z = 1
+  EXPECT_FALSE(vertex_face_ccd(vf).contact);
+  EdgeEdgeQuery ee{still({0, 0, 0}), still({1, 0, 0}), moving({-2, 0, 0}, {0, 0, 0}), moving({-1.5, 0, 0}, {0.5, 0, 0})};
+  r = edge_edge_ccd(ee);
+  ASSERT_TRUE(r.contact);
+  EXPECT_LE(r.toi_s, 0.75);  // b's end at -1.5 + 2t reaches 0 at t = 0.75
+  EXPECT_GT(r.toi_s, 0.75 - 1e-6);
+  ee.b0 = moving({-2, 1e-3, 0}, {0, 1e-3, 0}), ee.b1 = moving({-1.5, 1e-3, 0}, {0.5, 1e-3, 0});  // 1 mm aside, same plane
+  EXPECT_FALSE(edge_edge_ccd(ee).contact);
+}
+
 // The minimum-separation variant: a vertex passing 0.01 above a triangle, and edges passing 0.01
 // apart, against those exact closest distances. A separation over the gap is a contact; one under
 // it by more than the stated false-positive factor (sqrt 3) is not.
