@@ -13,6 +13,7 @@ add_library(hairlod_physics STATIC
   physics/contact_passes.cpp
   physics/forces.cpp
   physics/hair_contact.cpp
+  physics/hair_crossings.cpp
   physics/integrators.cpp
   physics/scalp_contact.cpp
 )

@@ -66,6 +66,7 @@ add_executable(hairlod_physics_tests
   sim/physics/test_block_band.cpp
   sim/physics/test_forces.cpp
   sim/physics/test_hair_contact.cpp
+  sim/physics/test_hair_crossings.cpp
   sim/physics/test_integrators.cpp
   sim/physics/test_scalp_contact.cpp
 )

@@ -57,6 +57,7 @@ class FramesWriter {
   void add(const RunFrame& f) {
     index_.push_back({{"index", f.index}, {"t_s", f.t_s}, {"offset_bytes", bin_.size()}, {"head_pose", pose_json(f.pose)},
                       {"scalp_contacts", f.scalp_contacts}, {"hair_pairs", f.hair_pairs},
+                      {"hair_crossings", f.hair_crossings},
                       {"accuracy", accuracy_json(f.accuracy)}});
     bin_.write({reinterpret_cast<const char*>(f.positions.data()), f.positions.size() * sizeof(Eigen::Vector3f)});
   }
@@ -158,6 +159,8 @@ void run(const RunOptions& o) {
         {"max_stretch", a.max_stretch}, {"max_p99_stretch", a.p99_stretch}, {"max_beneath_surface", a.max_beneath},
         {"frames_with_masses_beneath", a.frames_with_beneath}, {"pairs_under_tolerance", a.pairs_under_tolerance},
         {"close_pairs_found", a.close_pairs_found}, {"under_tolerance_share", under_share},
+        {"hair_crossings", a.hair_crossings}, {"strands_stopped", a.strands_stopped},
+        {"hair_crossings_left", a.hair_crossings_left},
         {"energy_start_j", a.energy_start_j}, {"energy_end_j", a.energy_end_j},
         {"energy_max_drift_j", a.energy_max_drift_j}}},
       {"timings_s", {{"open", open_s}, {"grow", r.timings.grow_s}, {"settle", r.timings.settle_s},
@@ -176,6 +179,10 @@ void run(const RunOptions& o) {
                100 * a.max_stretch, 100 * a.p99_stretch, a.max_beneath,
                std::string(collision_surface_name(scene.collision.surface)).c_str(), a.frames_with_beneath,
                a.pairs_under_tolerance, a.close_pairs_found, 100 * under_share, a.energy_max_drift_j);
+  if (scene.collision.hair_continuous)
+    std::fprintf(stderr, "hairsim run: hair_continuous: %lld segment pairs kept from passing through each other, "
+                 "%lld strands stopped for a substep, %lld pairs left meeting\n", a.hair_crossings, a.strands_stopped,
+                 a.hair_crossings_left);
 }
 
 }  // namespace

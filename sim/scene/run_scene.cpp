@@ -40,7 +40,7 @@ RunSummary run_scene(const Scene& sc, const Package& package, const FrameSink& k
   RunFrame f;
   const auto emit = [&](int index, const FrameStats& stats, const FrameAccuracy& a) {
     f.index = index, f.t_s = sim.t_s(), f.pose = motion(f.t_s), f.accuracy = a, f.render = renders.count(index) > 0;
-    f.scalp_contacts = stats.scalp_contacts, f.hair_pairs = stats.hair_pairs;
+    f.scalp_contacts = stats.scalp_contacts, f.hair_pairs = stats.hair_pairs, f.hair_crossings = stats.hair_crossings;
     positions_as_float(s, f.positions);
     if (keep) keep(f);
   };
@@ -60,6 +60,8 @@ RunSummary run_scene(const Scene& sc, const Package& package, const FrameSink& k
       break;
     }
     acc.close_pairs_found += stats.last_hair_pairs;
+    acc.hair_crossings += stats.hair_crossings, acc.strands_stopped += stats.strands_stopped;
+    acc.hair_crossings_left += stats.hair_crossings_left;
     const FrameAccuracy a = measure();
     if (frame % sc.outputs.frames_every == 0 || renders.count(frame) > 0) emit(frame, stats, a);
     if (progress) progress(frame, frames);

@@ -19,6 +19,7 @@ struct RunFrame {
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // head -> world
   std::vector<Eigen::Vector3f> positions;                  // every mass, world frame
   int scalp_contacts = 0, hair_pairs = 0;                  // found during the frame's substeps
+  int hair_crossings = 0;                                  // kept from passing through (hair_continuous)
   FrameAccuracy accuracy;                                  // at the frame's end (sim/physics/accuracy.h)
   bool render = false;                                     // one of the scene's render_frames
 };
@@ -31,6 +32,7 @@ struct RunAccuracy {
   long long frames_with_beneath = 0;
   long long pairs_under_tolerance = 0;      // summed over the frames' ends
   long long close_pairs_found = 0;          // by each frame's last substep, summed over the frames
+  long long hair_crossings = 0, strands_stopped = 0, hair_crossings_left = 0;  // hair_continuous: FrameStats', summed
   double energy_start_j = 0, energy_end_j = 0, energy_max_drift_j = 0;  // drift: |E - E(frame 0)|
 };
 

@@ -256,6 +256,11 @@ const Key<Scene> kCollisionKeys[] = {
         "after each substep, at most this many rounds of the step's hair pairs pushed apart and lengths "
         "restored from the roots with the scalp kept outside, instead of the hair response before the step "
         "(sim/physics/contact_passes.h); 0: none"),
+    key<&Scene::collision, &CollisionSpec::hair_continuous>(
+        "hair_continuous", "", kAnyFinite,
+        "last in each substep, every segment's sweep against the other strands' by edge-edge CCD: a strand "
+        "that would pass through another is taken back along its move (sim/physics/hair_crossings.h); "
+        "works with any hair setting, none included"),
 };
 
 const Key<Scene> kOutputsKeys[] = {

@@ -100,7 +100,8 @@ struct CollisionSpec {
   HairCollision hair = HairCollision::none;
   double hair_tolerance_m = 0.002;  // > 0
   bool keep_lengths = true;         // ftl's scalp response at rest length (StepInputs::keep_lengths)
-  int contact_passes = 0;           // 0 .. 20 rounds of contacts and lengths after each substep
+  int contact_passes = 0;           // 0 .. 200 rounds of contacts and lengths after each substep
+  bool hair_continuous = false;     // no strand passes through another in a substep (hair_crossings.h)
   bool operator==(const CollisionSpec&) const = default;
 };
 

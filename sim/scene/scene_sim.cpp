@@ -74,6 +74,7 @@ SceneSim::SceneSim(const Scene& sc, const Package& package, PoseAt pose) : physi
   run.hair_tolerance_m = sc.collision.hair_tolerance_m;
   run.in.keep_lengths = sc.collision.keep_lengths;
   run.contact_passes = sc.collision.contact_passes;
+  run.hair_continuous = sc.collision.hair_continuous;
   stepper_ = std::make_unique<Stepper>(run, std::move(pose));
 }
 

@@ -1,6 +1,7 @@
 #include "sim/scene/stepper.h"
 
 #include "sim/physics/contact_passes.h"
+#include "sim/physics/hair_crossings.h"
 
 namespace hairlod {
 
@@ -18,11 +19,16 @@ FrameStats Stepper::substep(HairState& s) {
   FrameStats out;
   // With contact passes the step's own pairs are resolved after it, and the response before it is not run.
   const bool passes = setup_.contact_passes > 0 && setup_.hair;
+  if (setup_.hair_continuous) start_ = s.x;
   if (!setup_.hair_once_per_frame && !passes) out.hair_pairs = hair_contacts(s);
   out.scalp_contacts = step(setup_.integrator, s, in, scratch_).scalp_contacts;
   if (passes) {
     last_pairs_ = out.hair_pairs =
         contact_and_length_passes(s, in, *setup_.hair, setup_.hair_tolerance_m, setup_.contact_passes).pairs_found;
+  }
+  if (setup_.hair_continuous) {
+    const CrossingStats c = prevent_crossings(s, start_, in.pose1 * in.pose0.inverse());
+    out.hair_crossings = c.contacts, out.strands_stopped = c.stopped, out.hair_crossings_left = c.left;
   }
   ++steps_;
   return out;
@@ -37,6 +43,8 @@ FrameStats Stepper::frame(HairState& s) {
   for (int k = 0; k < setup_.substeps; ++k) {
     const FrameStats sub = substep(s);
     out.scalp_contacts += sub.scalp_contacts, out.hair_pairs += sub.hair_pairs;
+    out.hair_crossings += sub.hair_crossings, out.strands_stopped += sub.strands_stopped;
+    out.hair_crossings_left += sub.hair_crossings_left;
   }
   out.last_hair_pairs = last_pairs_;
   return out;

@@ -8,7 +8,8 @@
 // takes one step of the integrator with its scalp contacts. With
 // contact_passes > 0 the response before the step is not run: the step's
 // own hair pairs are solved after it, with the lengths, in up to that many
-// rounds (contact_passes.h).
+// rounds (contact_passes.h). With hair_continuous, last, every mass's move in
+// the substep is checked against the other strands' (hair_crossings.h).
 #include <functional>
 #include <optional>
 
@@ -28,6 +29,7 @@ struct StepperSetup {
   double hair_tolerance_m = 0.002;
   bool hair_once_per_frame = false;  // the paper's Table 1 timing: hair-hair once a frame, before its substeps
   int contact_passes = 0;  // after each substep: up to this many rounds of hair contacts and lengths (contact_passes.h)
+  bool hair_continuous = false;  // last in each substep: no strand passes through another (hair_crossings.h)
 };
 
 struct FrameStats {
@@ -37,6 +39,9 @@ struct FrameStats {
   // frame(): the close pairs its last substep found: after the integrator
   // step when contact passes run (the pairs they resolve), before it otherwise.
   int last_hair_pairs = 0;
+  // hair_continuous: segment pairs that met during the substeps (before being taken back), and
+  // strands set to their start shape carried by the head, pairs still meeting when the rounds ran out.
+  int hair_crossings = 0, strands_stopped = 0, hair_crossings_left = 0;
 };
 
 class Stepper {
@@ -61,6 +66,7 @@ class Stepper {
   PoseAt pose_;
   long steps_ = 0;
   StepScratch scratch_;
+  std::vector<Eigen::Vector3d> start_;  // hair_continuous: positions at the substep's start
 };
 
 }  // namespace hairlod

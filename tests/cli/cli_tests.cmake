@@ -167,7 +167,7 @@ set_tests_properties(cli.bad_compare_collision.missing PROPERTIES ENVIRONMENT "E
 
 # ccd-benchmark: the benchmark part's unit tests (every file written, no false negative), and bad
 # input: a folder that is not there, a file outside the benchmark's layout, a broken row.
-cli_test(ccd_benchmark.unit_tests 0 "hairlod edge-edge: 54 queries, 0 false negatives.*hairlod vertex-face: 125 queries, 0 false negatives.*wrote" 120
+cli_test(ccd_benchmark.unit_tests 0 "hairlod edge-edge: 54 of 54 queries fit, 0 false negatives.*hairlod vertex-face: 125 of 125 queries fit, 0 false negatives.*wrote" 120
          ${SCALP} ccd-benchmark --queries ${HAIRLOD_ASSETS_DEFAULT}/ccd/unit-tests --out ${PKG}/ccd --min-timing-s 0)
 cli_test(bad_ccd_benchmark.missing 2 "no_such_folder: not a folder" 10
          ${SCALP} ccd-benchmark --queries ${PKG}/no_such_folder --out ${PKG}/ccd_missing)

@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Issue 15's hair-hair continuous contact in whole scenes: the accuracy study's three scenes
+# (results/accuracy/scenes.py, their default variant "kept") with collision.hair_continuous false and
+# true, in turn, three rounds, so both meet the same machine; each run's last lines into
+# results/ccd/hair_continuous.txt. Runs from the checkout's top folder; makes the packages it needs.
+#   results/ccd/hair_run.sh
+source "$(dirname "$0")/../run_common.sh"
+[ -f build/demo/package/head.glb ] || "$bin/scalp_tools" preprocess --input build/assets/synthetic_head.obj --out build/demo/package > /dev/null
+[ -f build/table1/package/head.glb ] || "$bin/scalp_tools" preprocess --scalp-triangles 104 --out build/table1/package > /dev/null
+[ -f build/lod/scan_package/head.glb ] || "$bin/scalp_tools" preprocess --input "$scan" --roots 100000 --out build/lod/scan_package > /dev/null
+mkdir -p build/accuracy
+/usr/bin/python3 results/accuracy/scenes.py . > /dev/null
+out=results/ccd/hair_continuous.txt
+: > "$out"
+for round in 1 2 3; do
+  for scene in demo table1 violent; do
+    for continuous in false true; do
+      v="${scene}_kept_continuous_$continuous"
+      /usr/bin/python3 - "$scene" "$continuous" > "build/accuracy/$v.json" <<'PY'
+import json, sys
+s = json.load(open(f"build/accuracy/{sys.argv[1]}_kept.json"))
+s["collision"]["hair_continuous"] = sys.argv[2] == "true"
+print(json.dumps(s, indent=1))
+PY
+      echo "round $round: $v" >&2
+      "$bin/hairsim" run --scene "build/accuracy/$v.json" --out "build/accuracy/$v" 2> "build/accuracy/$v.log"
+      { echo "round $round $v"; grep "^hairsim run: [0-9]* strands\|accuracy:\|hair_continuous:" "build/accuracy/$v.log" | sed 's/; wrote .*//'; } >> "$out"
+    done
+  done
+done
