@@ -2,7 +2,9 @@
 # Issue 15's hair-hair continuous contact in whole scenes: the accuracy study's three scenes
 # (results/accuracy/scenes.py, their default variant "kept") with collision.hair_continuous false and
 # true, in turn, three rounds, so both meet the same machine; each run's last lines into
-# results/ccd/hair_continuous.txt. Runs from the checkout's top folder; makes the packages it needs.
+# results/ccd/hair_continuous.txt. The violent shake runs its first 0.2 s only (6 frames): with the
+# continuous check it takes about 20 s a frame. Runs from the checkout's top folder; makes the
+# packages it needs.
 #   results/ccd/hair_run.sh
 source "$(dirname "$0")/../run_common.sh"
 [ -f build/demo/package/head.glb ] || "$bin/scalp_tools" preprocess --input build/assets/synthetic_head.obj --out build/demo/package > /dev/null
@@ -20,6 +22,8 @@ for round in 1 2 3; do
 import json, sys
 s = json.load(open(f"build/accuracy/{sys.argv[1]}_kept.json"))
 s["collision"]["hair_continuous"] = sys.argv[2] == "true"
+if sys.argv[1] == "violent":
+    s["time"]["duration_s"] = 0.2
 print(json.dumps(s, indent=1))
 PY
       echo "round $round: $v" >&2

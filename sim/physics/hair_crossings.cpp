@@ -36,7 +36,7 @@ std::uint64_t cell_key(long x, long y, long z) {
 }
 
 std::vector<std::pair<int, int>> candidate_pairs(const HairState& s, const std::vector<Swept>& boxes,
-                                                 const std::vector<int>& segments, const std::vector<char>& active) {
+                                                 const std::vector<int>& segments) {
   std::vector<std::pair<int, int>> pairs;
   if (segments.empty()) return pairs;
   // Cell size: the 90th percentile of the boxes' largest extents, at least a rest length.
@@ -63,7 +63,7 @@ std::vector<std::pair<int, int>> candidate_pairs(const HairState& s, const std::
     for (size_t p = a; p < b; ++p)
       for (size_t q = p + 1; q < b; ++q) {
         const int i = entries[p].segment, j = entries[q].segment;
-        if (i / m == j / m || !(active[size_t(i / m)] || active[size_t(j / m)])) continue;
+        if (i / m == j / m) continue;
         const Swept &bi = boxes[size_t(i)], &bj = boxes[size_t(j)];
         if ((bi.lo.array() > bj.hi.array()).any() || (bj.lo.array() > bi.hi.array()).any()) continue;
         const auto c = cell_of(bi.lo.cwiseMax(bj.lo));
@@ -77,52 +77,61 @@ std::vector<std::pair<int, int>> candidate_pairs(const HairState& s, const std::
 
 }  // namespace
 
-CrossingStats prevent_crossings(HairState& s, const std::vector<Vec3>& start, const Eigen::Isometry3d& head_step) {
+CrossingStats prevent_crossings(HairState& s, const std::vector<Vec3>& start, const Eigen::Isometry3d& head_step,
+                                double dt) {
   CrossingStats stats;
   const int m = s.masses_per_strand, strands = s.strands();
   if (strands < 2) return stats;
   std::vector<int> segments;
   for (int i = 0; i < int(s.x.size()); ++i)
     if (!s.is_root(size_t(i))) segments.push_back(i);
-  std::vector<Swept> boxes(s.x.size());
-  std::vector<char> active(size_t(strands), 1);  // strands whose motion changed since the last round
-  std::vector<double> keep(static_cast<size_t>(strands));  // fraction of the move each strand keeps this round
-  // Rounds past kCrossingRounds stop every strand still meeting another (at most one round a strand:
-  // each stops one more, and strands at their start cannot meet each other).
-  for (int round = 0; round <= kCrossingRounds + strands; ++round) {
-    for (const int i : segments) boxes[size_t(i)] = swept_segment(s, start, size_t(i));
-    const std::vector<std::pair<int, int>> pairs = candidate_pairs(s, boxes, segments, active);
-    std::fill(keep.begin(), keep.end(), 1.0);
+  std::vector<Vec3> carried(s.x.size());
+  for (size_t i = 0; i < s.x.size(); ++i) carried[i] = head_step * start[i];
+  // Reach: each segment's box over its start, its end and its carried start holds both sweeps it
+  // can have (to where the step put it, or to its carried start), so the pairs are found once.
+  std::vector<Swept> reach(s.x.size());
+  for (const int i : segments) {
+    Swept b = swept_segment(s, start, size_t(i));
+    for (const Vec3& x : {carried[size_t(i - 1)], carried[size_t(i)]}) b.lo = b.lo.cwiseMin(x), b.hi = b.hi.cwiseMax(x);
+    reach[size_t(i)] = b;
+  }
+  const std::vector<std::pair<int, int>> pairs = candidate_pairs(s, reach, segments);
+  stats.candidates = int(pairs.size());
+  std::vector<std::vector<int>> pairs_of(static_cast<size_t>(strands));  // each strand's pairs, by index
+  for (size_t k = 0; k < pairs.size(); ++k)
+    for (const int strand : {pairs[k].first / m, pairs[k].second / m}) pairs_of[size_t(strand)].push_back(int(k));
+  std::vector<char> active(size_t(strands), 1), carry(size_t(strands), 0);  // moved since tested; to carry
+  // Each round carries at least one more strand, and two carried strands never meet (every point of
+  // both moves by one affine map, invertible for a turn under 180 degrees), so the rounds end.
+  for (int round = 0; round <= strands; ++round) {
     int contacts = 0;
-    for (const auto& [i, j] : pairs) {
-      const EdgeEdgeQuery q{{start[size_t(i - 1)], s.x[size_t(i - 1)]}, {start[size_t(i)], s.x[size_t(i)]},
-                            {start[size_t(j - 1)], s.x[size_t(j - 1)]}, {start[size_t(j)], s.x[size_t(j)]}};
-      const CcdResult r = edge_edge_ccd(q);
-      if (!r.contact) continue;
-      ++contacts;
-      const double f = round < kCrossingRounds ? 0.5 * r.toi_s : 0.0;
-      for (const int k : {i / m, j / m}) keep[size_t(k)] = std::min(keep[size_t(k)], f);
+    std::fill(carry.begin(), carry.end(), 0);
+    for (int k = 0; k < strands; ++k) {
+      if (!active[size_t(k)]) continue;
+      for (const int index : pairs_of[size_t(k)]) {
+        const auto [i, j] = pairs[size_t(index)];
+        const int other = i / m == k ? j / m : i / m;
+        if (active[size_t(other)] && other < k) continue;  // tested from the other strand
+        const Swept bi = swept_segment(s, start, size_t(i)), bj = swept_segment(s, start, size_t(j));
+        if ((bi.lo.array() > bj.hi.array()).any() || (bj.lo.array() > bi.hi.array()).any()) continue;
+        const EdgeEdgeQuery q{{start[size_t(i - 1)], s.x[size_t(i - 1)]}, {start[size_t(i)], s.x[size_t(i)]},
+                              {start[size_t(j - 1)], s.x[size_t(j - 1)]}, {start[size_t(j)], s.x[size_t(j)]}};
+        if (!edge_edge_ccd(q).contact) continue;
+        ++contacts;
+        carry[size_t(i / m)] = carry[size_t(j / m)] = 1;
+      }
     }
-    if (round == 0) stats.candidates = int(pairs.size()), stats.contacts = contacts;
+    if (round == 0) stats.contacts = contacts;
     stats.rounds = round + 1, stats.left = contacts;
     if (contacts == 0) break;
     for (int k = 0; k < strands; ++k) {
-      active[size_t(k)] = keep[size_t(k)] < 1;
-      if (!active[size_t(k)]) continue;
-      stats.stopped += keep[size_t(k)] == 0;
+      active[size_t(k)] = carry[size_t(k)] && s.x[size_t(k * m + 1)] != carried[size_t(k * m + 1)];
+      if (!carry[size_t(k)]) continue;
+      stats.stopped += active[size_t(k)];
       for (int i = k * m + 1; i < (k + 1) * m; ++i) {
-        const Vec3 carried = head_step * start[size_t(i)];
-        s.x[size_t(i)] = carried + keep[size_t(k)] * (s.x[size_t(i)] - carried);
-        s.v[size_t(i)] *= keep[size_t(k)];
+        s.v[size_t(i)] = (carried[size_t(i)] - start[size_t(i)]) / dt;
+        s.x[size_t(i)] = carried[size_t(i)];
       }
-      // Part way back the segments are chords of the turn: each mass back at rest length from its
-      // parent, towards where it is (the next round checks the result).
-      if (keep[size_t(k)] > 0)
-        for (int i = k * m + 1; i < (k + 1) * m; ++i) {
-          const Vec3 d = s.x[size_t(i)] - s.x[size_t(i - 1)];
-          const double len = d.norm();
-          if (len > 0) s.x[size_t(i)] = s.x[size_t(i - 1)] + (s.rest_length_m / len) * d;
-        }
     }
   }
   return stats;

@@ -27,7 +27,7 @@ FrameStats Stepper::substep(HairState& s) {
         contact_and_length_passes(s, in, *setup_.hair, setup_.hair_tolerance_m, setup_.contact_passes).pairs_found;
   }
   if (setup_.hair_continuous) {
-    const CrossingStats c = prevent_crossings(s, start_, in.pose1 * in.pose0.inverse());
+    const CrossingStats c = prevent_crossings(s, start_, in.pose1 * in.pose0.inverse(), in.dt);
     out.hair_crossings = c.contacts, out.strands_stopped = c.stopped, out.hair_crossings_left = c.left;
   }
   ++steps_;

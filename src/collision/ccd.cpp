@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <queue>
 #include <vector>
 
 namespace hairlod {
@@ -18,12 +17,11 @@ struct Box {
   int splits = 0;
 };
 constexpr int kExactEverySplits = 24;
+constexpr int kKrawczykEverySplits = 4;  // measured: more often costs more than it saves on tangent contacts
 
 struct LaterFirst {
   bool operator()(const Box& a, const Box& b) const { return a.t0 > b.t0; }  // a min-heap on t0
 };
-
-Vec3 at(const MovingPoint& m, double t) { return m.t0 + t * (m.t1 - m.t0); }
 
 // Exact arithmetic on doubles (Shewchuk 1997, "Adaptive precision floating-point arithmetic"): a
 // value as a sum of non-overlapping doubles, smallest first; its sign is its largest component's.
@@ -58,10 +56,16 @@ struct Expansion {
 struct Primitives {
   std::array<MovingPoint, 4> m;
   bool vertex_face = true;
-  // F at u, v for the four points at one time.
-  Vec3 gap(const std::array<Vec3, 4>& x, double u, double v) const {
-    if (vertex_face) return x[0] - x[1] - u * (x[2] - x[1]) - v * (x[3] - x[1]);
-    return x[0] + u * (x[1] - x[0]) - x[2] - v * (x[3] - x[2]);
+  // F = a + u b + v c at one time, from the four points then:
+  //   vertex-face  a = x0 - x1, b = x1 - x2, c = x1 - x3;  edge-edge  a = x0 - x2, b = x1 - x0, c = x2 - x3.
+  struct Affine {
+    Vec3 a, b, c;
+  };
+  Affine at_time(double t) const {
+    std::array<Vec3, 4> x;
+    for (size_t i = 0; i < 4; ++i) x[i] = m[i].t0 + t * (m[i].t1 - m[i].t0);
+    if (vertex_face) return {x[0] - x[1], x[1] - x[2], x[1] - x[3]};
+    return {x[0] - x[2], x[1] - x[0], x[2] - x[3]};
   }
   // sign(F_k(t, u, v) - offset), exactly. F is a sum of terms w x(t), w one of +-1, +-u, +-v (each
   // exact: no 1 - u - v is formed) and x(t) = x0 - t x0 + t x1, so every product is of three doubles.
@@ -113,7 +117,19 @@ double permanent3(const Vec3& a, const Vec3& b, const Vec3& c) {
 }
 
 // The intervals of [0, 1] where the primitives may come within `separation`, in time order.
-std::vector<std::pair<double, double>> coplanar_times(const Primitives& q, double separation) {
+// At most kMaxTimes intervals; past that the last one reaches to t = 1 (kept, so conservative).
+constexpr size_t kMaxTimes = 16;
+struct Times {
+  std::array<std::pair<double, double>, kMaxTimes> at;
+  size_t n = 0;
+  void add(double t0, double t1) {
+    if (n > 0 && at[n - 1].second == t0) at[n - 1].second = t1;
+    else if (n == kMaxTimes) at[n - 1].second = 1;
+    else at[n++] = {t0, t1};
+  }
+};
+
+Times coplanar_times(const Primitives& q, double separation) {
   constexpr double eps = 0x1p-53;
   constexpr int max_depth = 20;
   std::array<std::array<Vec3, 2>, 3> d;  // d[i][s]: x_{i+1} - x_0 at t = s
@@ -145,27 +161,69 @@ std::vector<std::pair<double, double>> coplanar_times(const Primitives& q, doubl
     std::array<double, 4> b;
     int depth;
   };
-  std::vector<std::pair<double, double>> times;
-  std::vector<Piece> stack = {{0, 1, bernstein, 0}};
-  while (!stack.empty()) {
-    const Piece c = stack.back();
-    stack.pop_back();
+  Times times;
+  std::array<Piece, 2 * max_depth + 2> stack;  // depth first: at most one waiting half a level, and one more
+  size_t pieces = 0;
+  stack[pieces++] = {0, 1, bernstein, 0};
+  while (pieces > 0) {
+    const Piece c = stack[--pieces];
     const double slack = band * (1 + 1e-12) + 4 * eps * c.depth * largest;
     const auto [lo, hi] = std::minmax_element(c.b.begin(), c.b.end());
     if (*lo > slack || *hi < -slack) continue;  // det keeps one sign here: no contact
     if (c.depth == max_depth || (*lo >= -slack && *hi <= slack)) {  // no half of it could be dropped
-      if (!times.empty() && times.back().second == c.t0) times.back().second = c.t1;
-      else times.push_back({c.t0, c.t1});
+      times.add(c.t0, c.t1);
       continue;
     }
     const auto& x = c.b;
     const double m01 = 0.5 * (x[0] + x[1]), m12 = 0.5 * (x[1] + x[2]), m23 = 0.5 * (x[2] + x[3]);
     const double m012 = 0.5 * (m01 + m12), m123 = 0.5 * (m12 + m23), mid = 0.5 * (m012 + m123);
     const double tm = 0.5 * (c.t0 + c.t1);
-    stack.push_back({tm, c.t1, {mid, m123, m23, x[3]}, c.depth + 1});
-    stack.push_back({c.t0, tm, {x[0], m01, m012, mid}, c.depth + 1});  // the earlier half first
+    stack[pieces++] = {tm, c.t1, {mid, m123, m23, x[3]}, c.depth + 1};
+    stack[pieces++] = {c.t0, tm, {x[0], m01, m012, mid}, c.depth + 1};  // the earlier half first
   }
   return times;
+}
+
+// Krawczyk's test on a box from its corner values f (corner c: bit 0 t, bit 1 u, bit 2 v). F is
+// multilinear, so in the box's own coordinates x in [0, 1]^3 it is the trilinear blend of f, and each
+// column of its Jacobian ranges over the hull of the four corner differences along that axis. With
+// Y the inverse Jacobian at the centre m, K = m - Y F(m) + (I - Y J_box) ([0, 1]^3 - m) inside the
+// box (by a margin of 1/64 of it, far beyond the doubles' rounding) proves a zero of F in it
+// (Krawczyk 1969; Moore, Kearfott and Cloud, "Introduction to Interval Analysis", 8.2).
+bool krawczyk_zero(const std::array<Vec3, 8>& f) {
+  Eigen::Matrix3d mid, rad;
+  for (int d = 0; d < 3; ++d) {
+    Vec3 lo = Vec3::Constant(HUGE_VAL), hi = -lo;
+    for (int c = 0; c < 8; ++c)
+      if (!(c & (1 << d))) {
+        const Vec3 diff = f[size_t(c | (1 << d))] - f[size_t(c)];
+        lo = lo.cwiseMin(diff), hi = hi.cwiseMax(diff);
+      }
+    mid.col(d) = 0.5 * (lo + hi), rad.col(d) = 0.5 * (hi - lo);
+  }
+  Vec3 centre = Vec3::Zero();
+  for (const Vec3& x : f) centre += 0.125 * x;
+  Eigen::Matrix3d jm;  // the Jacobian at the centre: the mean of each axis's four differences
+  for (int d = 0; d < 3; ++d) {
+    Vec3 sum = Vec3::Zero();
+    for (int c = 0; c < 8; ++c)
+      if (!(c & (1 << d))) sum += f[size_t(c | (1 << d))] - f[size_t(c)];
+    jm.col(d) = 0.25 * sum;
+  }
+  bool invertible = false;
+  double det = 0;
+  Eigen::Matrix3d y;
+  jm.computeInverseAndDetWithCheck(y, det, invertible, 0.0);
+  // Well conditioned only (|det| at least 1e-8 of the columns' lengths' product), so that the
+  // doubles' rounding (about 1e-16 times the condition) stays far inside the margin.
+  const double scale = jm.col(0).norm() * jm.col(1).norm() * jm.col(2).norm();
+  if (!invertible || !(std::abs(det) >= 1e-8 * scale) || !y.allFinite()) return false;
+  const Eigen::Matrix3d c = Eigen::Matrix3d::Identity() - y * mid;
+  const Eigen::Matrix3d r = y.cwiseAbs() * rad;
+  const Vec3 newton = Vec3::Constant(0.5) - y * centre;
+  const Vec3 reach = 0.5 * (c.cwiseAbs() + r).rowwise().sum();
+  constexpr double margin = 1.0 / 64;
+  return ((newton - reach).array() > margin).all() && ((newton + reach).array() < 1 - margin).all();
 }
 
 CcdResult solve(const Primitives& q, const CcdParams& p) {
@@ -179,21 +237,28 @@ CcdResult solve(const Primitives& q, const CcdParams& p) {
   for (int k = 0; k < 3; ++k)
     if (lo_a[k] > hi_b[k] + reach[k] || lo_b[k] > hi_a[k] + reach[k]) return r;
 
-  std::priority_queue<Box, std::vector<Box>, LaterFirst> boxes;
-  for (const auto& [t0, t1] : coplanar_times(q, p.separation_m)) boxes.push({t0, t1, 0, 1, 0, 1});
-  std::array<Vec3, 4> x0, x1;
+  // A min-heap on t0, in a buffer kept per thread (no allocation per query once grown).
+  thread_local std::vector<Box> heap;
+  heap.clear();
+  const auto push = [](const Box& b) { heap.push_back(b), std::push_heap(heap.begin(), heap.end(), LaterFirst{}); };
+  const Times times = coplanar_times(q, p.separation_m);
+  for (size_t k = 0; k < times.n; ++k) push({times.at[k].first, times.at[k].second, 0, 1, 0, 1});
   std::array<Vec3, 8> f;
-  while (!boxes.empty()) {
-    const Box b = boxes.top();
-    boxes.pop();
+  while (!heap.empty()) {
+    std::pop_heap(heap.begin(), heap.end(), LaterFirst{});
+    const Box b = heap.back();
+    heap.pop_back();
     if (q.vertex_face && b.u0 + b.v0 > 1) continue;  // outside the triangle
     if (++r.boxes > p.max_boxes) {
       r.contact = r.capped = true, r.toi_s = b.t0;
       return r;
     }
-    for (size_t i = 0; i < 4; ++i) x0[i] = at(q.m[i], b.t0), x1[i] = at(q.m[i], b.t1);
     // Corner c: bit 0 the time, bit 1 u, bit 2 v.
-    for (int c = 0; c < 8; ++c) f[size_t(c)] = q.gap(c & 1 ? x1 : x0, c & 2 ? b.u1 : b.u0, c & 4 ? b.v1 : b.v0);
+    const std::array<Primitives::Affine, 2> g = {q.at_time(b.t0), q.at_time(b.t1)};
+    for (int c = 0; c < 8; ++c) {
+      const Primitives::Affine& h = g[size_t(c & 1)];
+      f[size_t(c)] = h.a + (c & 2 ? b.u1 : b.u0) * h.b + (c & 4 ? b.v1 : b.v0) * h.c;
+    }
     Vec3 lo = f[0], hi = f[0];
     for (const Vec3& y : f) lo = lo.cwiseMin(y), hi = hi.cwiseMax(y);
     if ((lo.array() > reach.array()).any() || (hi.array() < -reach.array()).any()) continue;
@@ -213,8 +278,12 @@ CcdResult solve(const Primitives& q, const CcdParams& p) {
     if (p.exact_corners && (small || b.splits % kExactEverySplits == 0))
       for (int k = 0; k < 3 && !excluded; ++k) excluded = beyond_exactly(k, 1) || beyond_exactly(k, -1);
     if (excluded) continue;
-    if (small) {
-      r.contact = true, r.toi_s = b.t0;
+    // Accepted when tolerance-small, or when a zero is proven in it (inside the triangle; tried every
+    // few splits).
+    const bool proven = !small && b.splits % kKrawczykEverySplits == 0 && (lo.array() <= 0).all() && (hi.array() >= 0).all() &&
+                        (!q.vertex_face || b.u1 + b.v1 <= 1) && krawczyk_zero(f);
+    if (small || proven) {
+      r.contact = true, r.toi_s = b.t0, r.proven = proven;
       return r;
     }
     // Split the parameter that moves the corner values most.
@@ -231,7 +300,7 @@ CcdResult solve(const Primitives& q, const CcdParams& p) {
     if (d == 0) lower.t1 = upper.t0 = 0.5 * (b.t0 + b.t1);
     else if (d == 1) lower.u1 = upper.u0 = 0.5 * (b.u0 + b.u1);
     else lower.v1 = upper.v0 = 0.5 * (b.v0 + b.v1);
-    boxes.push(lower), boxes.push(upper);
+    push(lower), push(upper);
   }
   return r;
 }

@@ -101,7 +101,7 @@ Swing swing(double speed_mps, bool continuous) {
     const std::vector<V> start = s.x;
     resolve_hair_contacts(s, in, BroadPhase::uniform_grid, 0.002);
     step(Integrator::ftl, s, in, scratch);
-    if (continuous) r.stopped += prevent_crossings(s, start).stopped;
+    if (continuous) r.stopped += prevent_crossings(s, start, Eigen::Isometry3d::Identity(), in.dt).stopped;
     r.crossings += crossings(s, start);
     for (size_t i = 1; i < s.x.size(); ++i)
       if (!s.is_root(i)) r.longest = std::max(r.longest, (s.x[i] - s.x[i - 1]).norm() / kRest);
