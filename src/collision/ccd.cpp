@@ -244,6 +244,8 @@ CcdResult solve(const Primitives& q, const CcdParams& p) {
   const Times times = coplanar_times(q, p.separation_m);
   for (size_t k = 0; k < times.n; ++k) push({times.at[k].first, times.at[k].second, 0, 1, 0, 1});
   std::array<Vec3, 8> f;
+  std::array<Primitives::Affine, 2> g;
+  std::array<double, 2> cached_t = {-1, -1};  // no box has these times
   while (!heap.empty()) {
     std::pop_heap(heap.begin(), heap.end(), LaterFirst{});
     const Box b = heap.back();
@@ -254,7 +256,10 @@ CcdResult solve(const Primitives& q, const CcdParams& p) {
       return r;
     }
     // Corner c: bit 0 the time, bit 1 u, bit 2 v.
-    const std::array<Primitives::Affine, 2> g = {q.at_time(b.t0), q.at_time(b.t1)};
+    // The gap's affine form at the box's two times, reused from the last box where they match (a
+    // box split in u or v keeps its times).
+    if (b.t0 != cached_t[0]) cached_t[0] = b.t0, g[0] = q.at_time(b.t0);
+    if (b.t1 != cached_t[1]) cached_t[1] = b.t1, g[1] = q.at_time(b.t1);
     for (int c = 0; c < 8; ++c) {
       const Primitives::Affine& h = g[size_t(c & 1)];
       f[size_t(c)] = h.a + (c & 2 ? b.u1 : b.u0) * h.b + (c & 4 ? b.v1 : b.v0) * h.c;

@@ -13,8 +13,9 @@
 // in the convex hull of its values at the box's 8 corners. A box whose
 // corner values all lie beyond +-(separation + rounding bound) on one axis
 // holds no contact and is dropped; the others are split, earliest time
-// first, until one is smaller than the tolerance in its image (a contact,
-// reported at that box's earliest time) or none is left.
+// first, until one is smaller than the tolerance in its image, or Krawczyk's
+// test proves a zero of F in it (either is a contact, reported at that box's
+// earliest time), or none is left.
 //
 // The guarantee, for the double-precision input as given:
 //   - no false negatives: if the primitives come within `separation_m`
@@ -28,12 +29,15 @@
 //   - a false positive only within a stated distance: a contact is
 //     reported only if at some t in [0, 1] the primitives come within
 //     sqrt(3) (separation_m + tolerance_m + rounding bound) of each other
-//     (the accepted box's image is within that of zero on every axis);
+//     (the accepted box's image is within that of zero on every axis), or
+//     where Krawczyk's test, computed in doubles, finds a zero: it asks the
+//     Newton image inside the box by 1/64 of it and the Jacobian's condition
+//     under 1e8, so its rounding (about 1e-8 of the box) cannot change it;
 //     with exact_corners (the default) a box is dropped whenever its exact
 //     corner values all lie beyond the separation on one axis, so the
 //     rounding bound no longer keeps boxes of a near miss alive;
 //   - toi_s: a time no later than the first contact, within the accepted
-//     box's width of it;
+//     box's width in t of it (a box proven by Krawczyk's test can be wide);
 //   - a query that needs more than max_boxes boxes stops and answers
 //     contact (conservative), counted in CcdResult::capped.
 // Filters first: the swept primitives' bounding boxes, grown by the
