@@ -20,7 +20,7 @@
 namespace hairlod {
 
 struct CrossingStats {
-  int candidates = 0;  // segment pairs whose boxes (over both possible sweeps) overlap
+  int candidates = 0;  // segment pairs whose swept boxes overlap, summed over the rounds
   int contacts = 0;    // of them, meeting within the substep (first round)
   int rounds = 0;      // CCD rounds run
   int stopped = 0;     // strands carried
