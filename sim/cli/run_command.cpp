@@ -181,7 +181,7 @@ void run(const RunOptions& o) {
                a.pairs_under_tolerance, a.close_pairs_found, 100 * under_share, a.energy_max_drift_j);
   if (scene.collision.hair_continuous)
     std::fprintf(stderr, "hairsim run: hair_continuous: %lld segment pairs kept from passing through each other, "
-                 "%lld strands stopped for a substep, %lld pairs left meeting\n", a.hair_crossings, a.strands_stopped,
+                 "%lld strands carried with the head for a substep, %lld pairs left meeting\n", a.hair_crossings, a.strands_stopped,
                  a.hair_crossings_left);
 }
 

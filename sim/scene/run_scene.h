@@ -19,7 +19,7 @@ struct RunFrame {
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // head -> world
   std::vector<Eigen::Vector3f> positions;                  // every mass, world frame
   int scalp_contacts = 0, hair_pairs = 0;                  // found during the frame's substeps
-  int hair_crossings = 0;                                  // kept from passing through (hair_continuous)
+  int hair_crossings = 0;                                  // segment pairs kept from passing through (hair_continuous)
   FrameAccuracy accuracy;                                  // at the frame's end (sim/physics/accuracy.h)
   bool render = false;                                     // one of the scene's render_frames
 };

@@ -259,8 +259,8 @@ const Key<Scene> kCollisionKeys[] = {
     key<&Scene::collision, &CollisionSpec::hair_continuous>(
         "hair_continuous", "", kAnyFinite,
         "last in each substep, every segment's sweep against the other strands' by edge-edge CCD: a strand "
-        "that would pass through another is taken back along its move (sim/physics/hair_crossings.h); "
-        "works with any hair setting, none included"),
+        "that would pass through another is carried with the head for that substep, so none ever does "
+        "(sim/physics/hair_crossings.h); works with any hair setting, none included"),
 };
 
 const Key<Scene> kOutputsKeys[] = {

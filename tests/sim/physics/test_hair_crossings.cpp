@@ -2,10 +2,10 @@
 // swung through another at 1 to 50 m/s. The referee counts crossings on its
 // own: a segment pair whose signed volume changes sign within a substep (256
 // samples of the linear motion, the change bisected) while the two lines
-// meet inside both segments there. A strand kept from passing is stopped
-// where it meets the other (the response is inelastic), so "strands
-// stopped" counts the substeps it spends pressed against it. With the discrete contact alone the fast
-// strand passes through; with the continuous check, never.
+// meet inside both segments there. A strand kept from passing is carried
+// with the head (here still) and takes its velocity, so it stops where it
+// meets the other, once. With the discrete contact alone the fast strand
+// passes through; with the continuous check, never.
 #include "sim/physics/hair_crossings.h"
 
 #include <gtest/gtest.h>
@@ -119,7 +119,7 @@ TEST(HairCrossings, TheRefereeSeesTwoSegmentsPassThroughEachOther) {
 TEST(HairCrossings, NoStrandPassesThroughAnotherAtOneToFiftyMetresASecond) {
   for (const double speed : {1.0, 5.0, 20.0, 50.0}) {
     const Swing discrete = swing(speed, false), continuous = swing(speed, true);
-    std::printf("%4.0f m/s: crossings %d discrete, %d continuous (%d strands stopped); longest segment %.6f x rest\n",
+    std::printf("%4.0f m/s: crossings %d discrete, %d continuous (%d strands carried); longest segment %.6f x rest\n",
                 speed, discrete.crossings, continuous.crossings, continuous.stopped, continuous.longest);
     EXPECT_EQ(continuous.crossings, 0) << speed;
     EXPECT_LE(continuous.longest, 1 + 1e-9) << speed;  // taken back along lines: shorter, never longer
