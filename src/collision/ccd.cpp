@@ -288,7 +288,7 @@ CcdResult solve(const Primitives& q, const CcdParams& p) {
     const bool proven = !small && b.splits % kKrawczykEverySplits == 0 && (lo.array() <= 0).all() && (hi.array() >= 0).all() &&
                         (!q.vertex_face || b.u1 + b.v1 <= 1) && krawczyk_zero(f);
     if (small || proven) {
-      r.contact = true, r.toi_s = b.t0, r.proven = proven;
+      r.contact = true, r.toi_s = b.t0;
       return r;
     }
     // Split the parameter that moves the corner values most.

@@ -77,7 +77,6 @@ struct CcdResult {
   double toi_s = 1;     // at or before the first contact (in the query's time, [0, 1])
   long boxes = 0;       // parameter boxes evaluated
   bool capped = false;  // max_boxes reached: contact answered without proof
-  bool proven = false;  // accepted on Krawczyk's test (a zero of the gap in the box), before tolerance-small
 };
 
 CcdResult vertex_face_ccd(const VertexFaceQuery& q, const CcdParams& p = {});
