@@ -5,7 +5,7 @@
 namespace hairlod {
 namespace {
 
-double clamp01(double x) { return std::clamp(x, 0.0, 1.0); }
+double clamp01(double x) { return std::min(std::max(x, 0.0), 1.0); }
 
 // sin^2 of the angle between the segments below which they are treated as
 // parallel: the rejection w (see below) is then rounding noise (each of its
@@ -39,22 +39,21 @@ SegmentDistance segment_distance(const Segment3& sa, const Segment3& sb) {
   const Eigen::Vector3d d1 = sa.b - sa.a, d2 = sb.b - sb.a, r = sa.a - sb.a;
   const double a = d1.squaredNorm(), e = d2.squaredNorm();
   double s = 0, t = 0;
-  if (a == 0 && e == 0) {
-    // two points: s = t = 0
-  } else if (a == 0) {
-    t = clamp01(d2.dot(r) / e);
-  } else if (e == 0) {
-    s = clamp01(-d1.dot(r) / a);
+  if (a == 0 || e == 0) [[unlikely]] {
+    if (a != 0) s = clamp01(-d1.dot(r) / a);       // segment b is a point
+    else if (e != 0) t = clamp01(d2.dot(r) / e);  // segment a is a point (two points: s = t = 0)
   } else {
-    const double b = d1.dot(d2), f = d2.dot(r);
-    const Eigen::Vector3d w = d1 - (b / e) * d2;
+    const double b = d1.dot(d2), c = d1.dot(r), f = d2.dot(r), inv_e = 1 / e;
+    const Eigen::Vector3d w = d1 - (b * inv_e) * d2;
     const double ww = w.squaredNorm();
-    if (ww > kParallelSin2 * a) s = clamp01(-(r - (f / e) * d2).dot(w) / ww);  // else parallel: s = 0
-    t = (b * s + f) / e;
-    if (t < 0 || t > 1) {
-      t = clamp01(t);
-      s = clamp01((t * d2 - r).dot(d1) / a);
-    }
+    // The lines' closest s, clamped (0 if parallel); then t(s), clamped; if
+    // the clamp moved t, s(t) = (t b - c) / a, clamped. Chosen without a
+    // branch: which case holds is a coin toss for random pairs.
+    const double s_line = ww > kParallelSin2 * a ? clamp01(-(r - (f * inv_e) * d2).dot(w) / ww) : 0.0;
+    const double t_line = (b * s_line + f) * inv_e;
+    t = clamp01(t_line);
+    const double s_clamped = clamp01((t * b - c) / a);
+    s = t == t_line ? s_line : s_clamped;
   }
   SegmentDistance out;
   out.s = s;
