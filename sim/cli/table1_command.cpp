@@ -18,20 +18,20 @@ namespace {
 std::string csv(const std::vector<Table1Row>& rows) {
   std::ostringstream out;
   out << "workload,collisions,method,ms_per_frame,threads,ms_per_frame_1_thread,frames,substeps,skeletons,"
-         "scalp_contacts_per_frame,hair_pairs_per_frame,paper_reported_s\n";
+         "scalp_contacts_per_frame,hair_pairs_per_frame,hair_crossings_per_frame,paper_reported_s\n";
   for (const auto& r : rows)
     out << r.workload << ',' << r.collisions << ',' << r.method << ',' << r.ms_per_frame << ',' << r.threads << ','
-        << r.ms_per_frame_1_thread << ',' << r.frames << ',' << r.substeps << ',' << r.skeletons << ',' << r.scalp_contacts_per_frame << ',' << r.hair_pairs_per_frame << ','
+        << r.ms_per_frame_1_thread << ',' << r.frames << ',' << r.substeps << ',' << r.skeletons << ',' << r.scalp_contacts_per_frame << ',' << r.hair_pairs_per_frame << ',' << r.hair_crossings_per_frame << ','
         << (r.paper_reported_s < 0 ? std::string("n/a") : (r.paper_reported_more_than ? ">" : "") + std::to_string(r.paper_reported_s))
         << '\n';
   return out.str();
 }
 
 std::string markdown(const std::vector<Table1Row>& rows) {
-  std::map<std::pair<std::string, std::string>, const Table1Row*> paper, fast;
+  std::map<std::pair<std::string, std::string>, const Table1Row*> paper, fast, continuous;
   std::vector<std::string> workloads;
   for (const auto& r : rows) {
-    (r.method == "paper" ? paper : fast)[{r.workload, r.collisions}] = &r;
+    (r.method == "paper" ? paper : r.method == "fast" ? fast : continuous)[{r.workload, r.collisions}] = &r;
     if (std::find(workloads.begin(), workloads.end(), r.workload) == workloads.end()) workloads.push_back(r.workload);
   }
   std::ostringstream out;
@@ -41,7 +41,7 @@ std::string markdown(const std::vector<Table1Row>& rows) {
       << " substeps, one thread) / ours (" << ours.substeps << " substep, " << ours.threads << " thread"
       << (ours.threads > 1 ? "s" : "") << ") / ours on one thread / paper-faithful over ours on one thread.\n\n";
   out << "| workload | none | SC | HC | SC+HC |\n|---|---|---|---|---|\n";
-  char cell[192];
+  char cell[256];
   for (const auto& w : workloads) {
     out << "| " << w;
     for (const char* c : {"none", "SC", "HC", "SC+HC"}) {
@@ -53,6 +53,20 @@ std::string markdown(const std::vector<Table1Row>& rows) {
       out << cell;
     }
     out << " |\n";
+  }
+  out << "\nOurs with `collision.hair_continuous` (no strand passes through another during a substep) beside the "
+         "discrete hair-hair contact, ms per frame on "
+      << ours.threads << " thread" << (ours.threads > 1 ? "s" : "") << " / on one thread, same run:\n\n";
+  out << "| workload | HC discrete | HC continuous | cost | SC+HC discrete | SC+HC continuous | cost | crossings kept "
+         "from happening a frame (HC, SC+HC) |\n|---|---|---|---|---|---|---|---|\n";
+  for (const auto& w : workloads) {
+    const Table1Row *hd = fast[{w, "HC"}], *hc = continuous[{w, "HC"}], *bd = fast[{w, "SC+HC"}], *bc = continuous[{w, "SC+HC"}];
+    std::snprintf(cell, sizeof cell, "| %s | %.3f / %.3f | **%.3f** / %.3f | %.1fx | %.3f / %.3f | **%.3f** / %.3f | %.1fx | %.1f, %.1f |\n",
+                  w.c_str(), hd->ms_per_frame, hd->ms_per_frame_1_thread, hc->ms_per_frame, hc->ms_per_frame_1_thread,
+                  hc->ms_per_frame / hd->ms_per_frame, bd->ms_per_frame, bd->ms_per_frame_1_thread, bc->ms_per_frame,
+                  bc->ms_per_frame_1_thread, bc->ms_per_frame / bd->ms_per_frame, hc->hair_crossings_per_frame,
+                  bc->hair_crossings_per_frame);
+    out << cell;
   }
   return out.str();
 }
@@ -87,6 +101,7 @@ void add_bench_table1_command(CLI::App& bench) {
       j.push_back({{"workload", r.workload}, {"collisions", r.collisions}, {"method", r.method}, {"ms_per_frame", r.ms_per_frame},
                    {"threads", r.threads}, {"ms_per_frame_1_thread", r.ms_per_frame_1_thread}, {"frames", r.frames}, {"substeps", r.substeps}, {"skeletons", r.skeletons},
                    {"scalp_contacts_per_frame", r.scalp_contacts_per_frame}, {"hair_pairs_per_frame", r.hair_pairs_per_frame},
+                   {"hair_crossings_per_frame", r.hair_crossings_per_frame},
                    {"paper_reported_s", r.paper_reported_s < 0 ? nlohmann::json(nullptr) : nlohmann::json(r.paper_reported_s)},
                    {"paper_reported_more_than", r.paper_reported_more_than}});
     const std::filesystem::path dir(o->out);

@@ -39,7 +39,7 @@ int paper_substeps(const Table1Params& prm, const HairState& s) {
   return int(std::ceil(prm.frame_s / (0.8 * std::sqrt(s.mass_kg / prm.physics.stiffness_n_per_m))));
 }
 
-Table1Row run_row(const Package& pkg, const Table1Params& prm, int workload, int collisions, bool paper) {
+Table1Row run_row(const Package& pkg, const Table1Params& prm, int workload, int collisions, bool paper, bool continuous) {
   static const char* workloads[] = {"1 strand", "100 strands", "1 cluster", "100 clusters"};
   static const char* kinds[] = {"none", "SC", "HC", "SC+HC"};
   const bool sc = collisions == 1 || collisions == 3, hc = collisions >= 2;
@@ -63,9 +63,10 @@ Table1Row run_row(const Package& pkg, const Table1Params& prm, int workload, int
   if (hc) setup.hair = paper ? BroadPhase::exhaustive : BroadPhase::uniform_grid;
   setup.hair_tolerance_m = prm.hair_tolerance_m;
   setup.hair_once_per_frame = paper;
+  setup.hair_continuous = continuous;
   const MotionSpec motion = gentle_shake();
   const PoseAt pose = [motion](double t) { return world_from_head(motion, t); };
-  Table1Row row{workloads[workload], kinds[collisions], paper ? "paper" : "fast"};
+  Table1Row row{workloads[workload], kinds[collisions], paper ? "paper" : continuous ? "fast_continuous" : "fast"};
   row.frames = paper ? prm.paper_frames : prm.frames;
   row.substeps = substeps;
   row.skeletons = s.strands();
@@ -78,13 +79,13 @@ Table1Row run_row(const Package& pkg, const Table1Params& prm, int workload, int
   HairState one = row.threads > 1 ? s : HairState{};
   Stepper stepper(setup, pose), stepper_one(setup, pose);
   stepper.set_threads(row.threads);
-  long long contacts = 0, pairs = 0;
+  long long contacts = 0, pairs = 0, crossings = 0;
   std::vector<double> ms, ms_one;
   for (int f = 0; f < row.frames; ++f) {
     auto start = std::chrono::steady_clock::now();
     const FrameStats stats = stepper.frame(s);
     ms.push_back(1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-    contacts += stats.scalp_contacts, pairs += stats.hair_pairs;
+    contacts += stats.scalp_contacts, pairs += stats.hair_pairs, crossings += stats.hair_crossings;
     if (row.threads == 1) continue;
     start = std::chrono::steady_clock::now();
     stepper_one.frame(one);
@@ -101,6 +102,7 @@ Table1Row run_row(const Package& pkg, const Table1Params& prm, int workload, int
   row.ms_per_frame_1_thread = row.threads > 1 ? median(ms_one) : row.ms_per_frame;
   row.scalp_contacts_per_frame = double(contacts) / row.frames;
   row.hair_pairs_per_frame = double(pairs) / row.frames;
+  row.hair_crossings_per_frame = double(crossings) / row.frames;
   return row;
 }
 
@@ -114,11 +116,12 @@ std::vector<Table1Row> run_table1(const Package& pkg, const Table1Params& prm, c
   std::vector<Table1Row> rows;
   for (int workload = 0; workload < 4; ++workload)
     for (int collisions = 0; collisions < 4; ++collisions)
-      for (bool paper : {true, false}) {
-        rows.push_back(run_row(pkg, prm, workload, collisions, paper));
+      for (int method = 0; method < 3; ++method) {
+        if (method == 2 && collisions < 2) continue;  // the continuous option is hair-hair's
+        rows.push_back(run_row(pkg, prm, workload, collisions, method == 0, method == 2));
         const Table1Row& r = rows.back();
-        char line[160];
-        std::snprintf(line, sizeof line, "%-12s %-5s %-5s %9.3f ms/frame on %d thread%s (1 thread: %.3f; %d skeletons, %d substeps)",
+        char line[192];
+        std::snprintf(line, sizeof line, "%-12s %-5s %-15s %9.3f ms/frame on %d thread%s (1 thread: %.3f; %d skeletons, %d substeps)",
                       r.workload.c_str(), r.collisions.c_str(), r.method.c_str(), r.ms_per_frame, r.threads,
                       r.threads > 1 ? "s" : "", r.ms_per_frame_1_thread, r.skeletons, r.substeps);
         progress(line);

@@ -12,6 +12,8 @@
 //   fast   follow-the-leader at fast_substeps per frame, SC by the swept
 //          (continuous) test with the projection response, HC by the
 //          uniform grid with projection, every substep
+//   fast_continuous  (HC rows) fast with collision.hair_continuous: no strand
+//          passes through another during a substep (hair_crossings.h)
 #include <functional>
 #include <string>
 #include <vector>
@@ -42,11 +44,12 @@ struct Table1Params {
 struct Table1Row {
   std::string workload;    // "1 strand", "100 strands", "1 cluster", "100 clusters"
   std::string collisions;  // "none", "SC", "HC", "SC+HC"
-  std::string method;      // "paper" or "fast"
+  std::string method;      // "paper", "fast" or "fast_continuous"
   double ms_per_frame = 0; // median over the measured frames, on `threads`
   double ms_per_frame_1_thread = 0;  // the same run on one thread, frame for frame in turn with it
   int frames = 0, substeps = 0, skeletons = 0, threads = 1;
   double scalp_contacts_per_frame = 0, hair_pairs_per_frame = 0;
+  double hair_crossings_per_frame = 0;  // fast_continuous: segment pairs kept from passing through
   double paper_reported_s = -1;  // Table 1's figure, -1 for n/a
   bool paper_reported_more_than = false;  // the paper wrote "> x"
 };

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 namespace hairlod {
@@ -19,8 +20,12 @@ struct Box {
 constexpr int kExactEverySplits = 24;
 constexpr int kKrawczykEverySplits = 4;  // measured: more often costs more than it saves on tangent contacts
 
+// A min-heap on t0; of boxes with the same t0 the most split first (depth first there: a contact
+// is reached down one path instead of across every box at that time). The order changes neither
+// the answer nor the time of impact (every box at the least t0 is done before any later one),
+// only how many boxes a contact takes (measured: 12.6 to 5.9 a query on erleben-spikes edge-edge).
 struct LaterFirst {
-  bool operator()(const Box& a, const Box& b) const { return a.t0 > b.t0; }  // a min-heap on t0
+  bool operator()(const Box& a, const Box& b) const { return a.t0 > b.t0 || (a.t0 == b.t0 && a.splits < b.splits); }
 };
 
 // Exact arithmetic on doubles (Shewchuk 1997, "Adaptive precision floating-point arithmetic"): a
@@ -76,6 +81,18 @@ struct Primitives {
     };
     const std::array<Term, 6> vf = {{{0, 1}, {1, -1}, {1, u}, {1, v}, {2, -u}, {3, -v}}};
     const std::array<Term, 6> ee = {{{0, 1}, {0, -u}, {1, u}, {2, -1}, {2, v}, {3, -v}}};
+    // A filter first: the same 19 terms summed in doubles. Each product rounds twice and the sum
+    // 18 times, each by at most 2^-53 of what it rounds (and 2^-1074 in the subnormals), so the
+    // error stays under 24 x 2^-53 of the terms' absolute sum; beyond twice that the sign is known.
+    double sum = -offset, magnitude = std::abs(offset);
+    for (const Term& term : vertex_face ? vf : ee) {
+      const MovingPoint& m_i = m[size_t(term.point)];
+      for (const double x : {term.w * m_i.t0[k], -t * term.w * m_i.t0[k], t * term.w * m_i.t1[k]})
+        sum += x, magnitude += std::abs(x);
+    }
+    const double bound = 48 * 0x1p-53 * magnitude + 64 * std::numeric_limits<double>::denorm_min();
+    if (sum > bound) return 1;
+    if (sum < -bound) return -1;
     Expansion x;
     x.add(-offset);
     for (const Term& term : vertex_face ? vf : ee) {
@@ -278,16 +295,24 @@ CcdResult solve(const Primitives& q, const CcdParams& p) {
           return false;
       return true;
     };
-    const bool small = ((hi - lo).array() < p.tolerance_m).all();
+    // Accepted when its image is tolerance-small, or when one of its corners (inside the triangle)
+    // lies within the tolerance and the separation's reach of zero on every axis: that point is as
+    // near as a small box's corners, so the stated bound on false positives holds, and a tangent
+    // contact is accepted without first being cut down to a tolerance-sized box (102 boxes on each
+    // true contact of erleben-wedges vertex-face, 1 now).
+    bool within_tolerance = ((hi - lo).array() < p.tolerance_m).all();
+    const Vec3 near = reach + Vec3::Constant(p.tolerance_m);
+    for (int c = 0; c < 8 && !within_tolerance; c += 2)  // the corners at t0, the time reported
+      within_tolerance = (f[size_t(c)].cwiseAbs().array() <= near.array()).all() &&
+                         (!q.vertex_face || (c & 2 ? b.u1 : b.u0) + (c & 4 ? b.v1 : b.v0) <= 1);
     bool excluded = false;
-    if (p.exact_corners && (small || b.splits % kExactEverySplits == 0))
+    if (p.exact_corners && (within_tolerance || b.splits % kExactEverySplits == 0))
       for (int k = 0; k < 3 && !excluded; ++k) excluded = beyond_exactly(k, 1) || beyond_exactly(k, -1);
     if (excluded) continue;
-    // Accepted when tolerance-small, or when a zero is proven in it (inside the triangle; tried every
-    // few splits).
-    const bool proven = !small && b.splits % kKrawczykEverySplits == 0 && (lo.array() <= 0).all() && (hi.array() >= 0).all() &&
-                        (!q.vertex_face || b.u1 + b.v1 <= 1) && krawczyk_zero(f);
-    if (small || proven) {
+    // Or when a zero is proven in it (inside the triangle; tried every few splits).
+    const bool proven = !within_tolerance && b.splits % kKrawczykEverySplits == 0 && (lo.array() <= 0).all() &&
+                        (hi.array() >= 0).all() && (!q.vertex_face || b.u1 + b.v1 <= 1) && krawczyk_zero(f);
+    if (within_tolerance || proven) {
       r.contact = true, r.toi_s = b.t0;
       return r;
     }

@@ -13,9 +13,11 @@
 // in the convex hull of its values at the box's 8 corners. A box whose
 // corner values all lie beyond +-(separation + rounding bound) on one axis
 // holds no contact and is dropped; the others are split, earliest time
-// first, until one is smaller than the tolerance in its image, or Krawczyk's
-// test proves a zero of F in it (either is a contact, reported at that box's
-// earliest time), or none is left.
+// first (and of one time the most split first), until one is smaller than
+// the tolerance in its image or has a corner within the tolerance (and the
+// separation) of zero on every axis, or Krawczyk's test proves a zero of F
+// in it (each is a contact, reported at that box's earliest time), or none
+// is left.
 //
 // The guarantee, for the double-precision input as given:
 //   - no false negatives: if the primitives come within `separation_m`
@@ -29,7 +31,8 @@
 //   - a false positive only within a stated distance: a contact is
 //     reported only if at some t in [0, 1] the primitives come within
 //     sqrt(3) (separation_m + tolerance_m + rounding bound) of each other
-//     (the accepted box's image is within that of zero on every axis), or
+//     (the accepted box's image, or its corner, is within that of zero on
+//     every axis), or
 //     where Krawczyk's test, computed in doubles, finds a zero: it asks the
 //     Newton image inside the box by 1/64 of it and the Jacobian's condition
 //     under 1e8, so its rounding (about 1e-8 of the box) cannot change it;
@@ -65,7 +68,7 @@ struct EdgeEdgeQuery {
 
 struct CcdParams {
   double separation_m = 0;    // a gap this small (Euclidean) counts as contact
-  double tolerance_m = 1e-6;  // the accepted box's image size (the false positives' distance, with the above)
+  double tolerance_m = 1e-6;  // the accepted box's image size, or its corner's reach per axis (the false positives' distance)
   long max_boxes = 10000;     // then contact is answered (unproven, counted in CcdResult::capped)
   // A box that only the rounding bound keeps is decided from its corners' exact values (exact
   // expansion arithmetic on the doubles); false: kept, as Tight-Inclusion does (the baseline).

@@ -101,6 +101,34 @@ TEST(Ccd, TheSeparationVariantAgreesWithTheExactClosestDistance) {
   EXPECT_TRUE(edge_edge_ccd(ee).contact);
 }
 
+// The stated bound on false positives, where a corner's acceptance could break it: a vertex moving
+// in a triangle's plane past its corner, and an edge's end past another's end, each a gap beyond
+// sqrt(3) x the tolerance away at t = 0.5, turned and moved far from the origin. The motion stays
+// in one plane (the coplanarity filter keeps every time) and a box's corner lands on the closest
+// approach (t = 0.5, u = 1, v = 0), yet not within the tolerance on every axis, so no contact
+// (with 10x the tolerance accepted at a corner, the vertex would be one). With a separation over
+// the gap, each is one.
+TEST(Ccd, ANearMissInOnePlaneBeyondTheToleranceIsNoContact) {
+  const CcdParams p;
+  const double gap = 2 * std::sqrt(3.0) * p.tolerance_m;
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> angle(-M_PI, M_PI), shift(-10, 10);
+  for (int k = 0; k < 50; ++k) {
+    EdgeEdgeQuery ee{still({0, 0, 0}), still({1, 0, 0}), moving({1 + gap, -1, 0}, {1 + gap, 1, 0}),
+                     moving({2 + gap, 0, 0}, {2 + gap, 2, 0})};
+    VertexFaceQuery vf{moving({1 + gap, 0, -1}, {1 + gap, 0, 1}), still({0, 0, 0}), still({1, 0, 0}), still({0, 0, 1})};
+    const Eigen::Isometry3d m = Eigen::Translation3d(shift(rng), shift(rng), shift(rng)) *
+                                Eigen::AngleAxisd(angle(rng), Eigen::Vector3d(3, -1, 2).normalized());
+    move_all({&ee.a0, &ee.a1, &ee.b0, &ee.b1, &vf.p, &vf.a, &vf.b, &vf.c}, m);
+    EXPECT_FALSE(edge_edge_ccd(ee, p).contact) << k;
+    EXPECT_FALSE(vertex_face_ccd(vf, p).contact) << k;
+    CcdParams skin = p;
+    skin.separation_m = 1.01 * gap;
+    EXPECT_TRUE(edge_edge_ccd(ee, skin).contact) << k;
+    EXPECT_TRUE(vertex_face_ccd(vf, skin).contact) << k;
+  }
+}
+
 // The benchmark part's every file: no false negatives against the exact truth.
 // (The false positives and the speed are the study's: results/ccd/.)
 TEST(Ccd, NoContactOfTheBenchmarkIsMissed) {
