@@ -18,7 +18,7 @@ add_library(hairlod_physics STATIC
   physics/scalp_contact.cpp
 )
 target_include_directories(hairlod_physics PUBLIC ${HAIRLOD_SIM_INCLUDES})
-target_link_libraries(hairlod_physics PUBLIC hairlod_collision Eigen3::Eigen PRIVATE OpenMP::OpenMP_CXX hairlod_warnings)
+target_link_libraries(hairlod_physics PUBLIC hairlod_collision Eigen3::Eigen PRIVATE hairlod_warnings)
 
 add_library(hairlod_scene STATIC
   scene/grow_skeletons.cpp
@@ -31,7 +31,7 @@ add_library(hairlod_scene STATIC
 )
 target_include_directories(hairlod_scene PUBLIC ${HAIRLOD_SIM_INCLUDES})
 target_link_libraries(hairlod_scene PUBLIC hairlod_physics hairlod_core nlohmann_json::nlohmann_json
-  PRIVATE OpenMP::OpenMP_CXX hairlod_warnings)
+  PRIVATE hairlod_warnings)
 
 add_library(hairlod_lod STATIC
   lod/cluster_surface.cpp
@@ -43,7 +43,7 @@ add_library(hairlod_lod STATIC
   lod/strip_surface.cpp
 )
 target_include_directories(hairlod_lod PUBLIC ${HAIRLOD_SIM_INCLUDES})
-target_link_libraries(hairlod_lod PUBLIC hairlod_scene hairlod_render PRIVATE OpenMP::OpenMP_CXX OpenMeshCore hairlod_warnings)
+target_link_libraries(hairlod_lod PUBLIC hairlod_scene hairlod_render PRIVATE OpenMeshCore hairlod_warnings)
 
 add_library(hairlod_studies STATIC
   studies/bench_stability.cpp
@@ -51,7 +51,7 @@ add_library(hairlod_studies STATIC
   studies/lod_plan.cpp
 )
 target_include_directories(hairlod_studies PUBLIC ${HAIRLOD_SIM_INCLUDES})
-target_link_libraries(hairlod_studies PUBLIC hairlod_lod hairlod_scene hairlod_physics PRIVATE OpenMP::OpenMP_CXX hairlod_warnings)
+target_link_libraries(hairlod_studies PUBLIC hairlod_lod hairlod_scene hairlod_physics PRIVATE hairlod_warnings)
 
 add_library(hairlod_sim_cli STATIC
   cli/guides_command.cpp
@@ -63,7 +63,7 @@ add_library(hairlod_sim_cli STATIC
 )
 target_include_directories(hairlod_sim_cli PUBLIC ${HAIRLOD_SIM_INCLUDES})
 target_link_libraries(hairlod_sim_cli PUBLIC hairlod_studies CLI11::CLI11 nlohmann_json::nlohmann_json
-  PRIVATE OpenMP::OpenMP_CXX glfw OpenGL::OpenGL hairlod_warnings)
+  PRIVATE glfw OpenGL::OpenGL hairlod_warnings)
 
 add_executable(hairsim cli/main.cpp)
 target_link_libraries(hairsim PRIVATE hairlod_sim_cli CLI11::CLI11 hairlod_warnings)

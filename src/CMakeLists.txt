@@ -1,3 +1,13 @@
+# hairlod_threads: the pool every parallel loop runs on (core/parallel_for.h)
+# and the busy processes of --contend; below everything else.
+find_package(Threads REQUIRED)
+add_library(hairlod_threads STATIC
+  core/busy_processes.cpp
+  core/parallel_for.cpp
+)
+target_include_directories(hairlod_threads PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hairlod_threads PUBLIC Threads::Threads PRIVATE hairlod_warnings)
+
 # hairlod_collision: our own collision methods, on Eigen alone (and
 # header-only geometry types): the simulator's physics links only this.
 add_library(hairlod_collision STATIC
@@ -12,7 +22,7 @@ add_library(hairlod_collision STATIC
   collision/swept_point_scalp.cpp
 )
 target_include_directories(hairlod_collision PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hairlod_collision PUBLIC Eigen3::Eigen PRIVATE OpenMP::OpenMP_CXX hairlod_warnings)
+target_link_libraries(hairlod_collision PUBLIC hairlod_threads Eigen3::Eigen PRIVATE hairlod_warnings)
 # segment_triangle.h's exactness needs fl(xy - zw) = -fl(zw - xy): no
 # contraction into FMA, for every source that includes its headers (GCC
 # contracts by default where the target has FMA: -march=native, ARM).
@@ -56,7 +66,7 @@ add_library(hairlod_core STATIC
 target_include_directories(hairlod_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hairlod_core
   PUBLIC hairlod_collision Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE assimp::assimp PkgConfig::STB TinyGLTF::TinyGLTF OpenMP::OpenMP_CXX hairlod_warnings)
+  PRIVATE assimp::assimp PkgConfig::STB TinyGLTF::TinyGLTF hairlod_warnings)
 target_compile_definitions(hairlod_core PRIVATE
   HAIRLOD_PLOT_SCRIPT_DEFAULT="${CMAKE_CURRENT_SOURCE_DIR}/plot/plot.py")
 

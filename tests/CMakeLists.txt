@@ -12,6 +12,7 @@ add_executable(hairlod_tests
   src/collision/test_surface_crossings.cpp
   src/collision/test_swept_point_scalp.cpp
   src/reference/test_fcl_ccd_referees.cpp
+  src/core/test_parallel_for.cpp
   src/core/test_sha256.cpp
   src/geometry/test_cut_level_set.cpp
   src/gl/test_hair_textures.cpp
@@ -46,6 +47,7 @@ add_executable(hairlod_tests
   sim/scene/test_scene.cpp
   sim/scene/test_scene_format.cpp
   sim/scene/test_stepper.cpp
+  sim/scene/test_thread_choice.cpp
   sim/studies/test_stability.cpp
 )
 target_include_directories(hairlod_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -165,14 +165,16 @@ void run(const RunOptions& o) {
         {"energy_max_drift_j", a.energy_max_drift_j}}},
       {"timings_s", {{"open", open_s}, {"grow", r.timings.grow_s}, {"settle", r.timings.settle_s},
                      {"simulate", r.timings.simulate_s}, {"accuracy_report", r.timings.measure_s}, {"render", render_s},
-                     {"ms_per_frame", 1e3 * r.timings.simulate_s / r.frames}, {"max_frame_ms", r.timings.max_frame_ms}}},
+                     {"ms_per_frame", 1e3 * r.timings.simulate_s / r.frames}, {"max_frame_ms", r.timings.max_frame_ms},
+                     {"frames_on_all_threads", r.timings.frames_on_all_threads}}},
       {"threads", scene_threads(scene)}};
   frames.commit();
   write_file_atomically(dir / "frames.json", index.dump(2) + "\n");
   write_file_atomically(dir / "scene.json", scene_to_json(scene, dir).dump(2) + "\n");
-  std::fprintf(stderr, "hairsim run: %d strands x %d masses, %d frames in %.2f s on %d threads (%.3f ms per frame, "
-               "max %.3f), %zu renders; wrote %s\n", r.strands, r.masses_per_strand, r.frames,
-               r.timings.simulate_s, scene_threads(scene), 1e3 * r.timings.simulate_s / r.frames, r.timings.max_frame_ms,
+  std::fprintf(stderr, "hairsim run: %d strands x %d masses, %d frames in %.2f s on up to %d threads (all of them "
+               "on %lld frames, one on the others: the faster, as measured), %.3f ms per frame (max %.3f), %zu renders; "
+               "wrote %s\n", r.strands, r.masses_per_strand, r.frames, r.timings.simulate_s, scene_threads(scene),
+               r.timings.frames_on_all_threads, 1e3 * r.timings.simulate_s / r.frames, r.timings.max_frame_ms,
                renders.size(), o.out.c_str());
   std::fprintf(stderr, "hairsim run: accuracy: max stretch %.2f %% (p99 %.2f %%), at most %d masses beneath the %s "
                "(%lld frames with any), %lld of %lld close pairs left under tolerance (%.2f %%), energy drift %.3g J\n",

@@ -18,12 +18,13 @@ namespace {
 std::string csv(const std::vector<Table1Row>& rows) {
   std::ostringstream out;
   out << "workload,collisions,method,ms_per_frame,threads,ms_per_frame_1_thread,frames,substeps,skeletons,"
-         "scalp_contacts_per_frame,hair_pairs_per_frame,hair_crossings_per_frame,paper_reported_s\n";
+         "scalp_contacts_per_frame,hair_pairs_per_frame,hair_crossings_per_frame,paper_reported_s,ms_contended,"
+         "ms_contended_1_thread\n";
   for (const auto& r : rows)
     out << r.workload << ',' << r.collisions << ',' << r.method << ',' << r.ms_per_frame << ',' << r.threads << ','
         << r.ms_per_frame_1_thread << ',' << r.frames << ',' << r.substeps << ',' << r.skeletons << ',' << r.scalp_contacts_per_frame << ',' << r.hair_pairs_per_frame << ',' << r.hair_crossings_per_frame << ','
         << (r.paper_reported_s < 0 ? std::string("n/a") : (r.paper_reported_more_than ? ">" : "") + std::to_string(r.paper_reported_s))
-        << '\n';
+        << ',' << r.ms_contended << ',' << r.ms_contended_1_thread << '\n';
   return out.str();
 }
 
@@ -68,6 +69,22 @@ std::string markdown(const std::vector<Table1Row>& rows) {
                   bc->hair_crossings_per_frame);
     out << cell;
   }
+  if (ours.ms_contended >= 0) {
+    out << "\nOurs beside busy processes of its own (`--contend`), ms per frame on " << ours.threads << " thread"
+        << (ours.threads > 1 ? "s" : "") << " / on one thread / the two's ratio, then idle (above) for comparison:\n\n";
+    out << "| workload | none | SC | HC | SC+HC |\n|---|---|---|---|---|\n";
+    for (const auto& w : workloads) {
+      out << "| " << w;
+      for (const char* c : {"none", "SC", "HC", "SC+HC"}) {
+        const Table1Row* f = fast[{w, c}];
+        std::snprintf(cell, sizeof cell, " | **%.3f** / %.3f / %.2fx (idle %.3f / %.3f)", f->ms_contended,
+                      f->ms_contended_1_thread, f->ms_contended / f->ms_contended_1_thread, f->ms_per_frame,
+                      f->ms_per_frame_1_thread);
+        out << cell;
+      }
+      out << " |\n";
+    }
+  }
   return out.str();
 }
 
@@ -92,6 +109,10 @@ void add_bench_table1_command(CLI::App& bench) {
   cmd->add_option("--threads", o->params.threads,
                   "Threads for ours (0: every core); ours is also timed on one thread, frame for frame in turn")
       ->check(CLI::Range(0, 1024))->capture_default_str();
+  cmd->add_option("--contend", o->params.contend,
+                  "Time ours once more with N busy processes of its own beside it (started per row, stopped after),\n"
+                  "as when a user's machine runs something else: the shared-machine columns")
+      ->check(CLI::Range(0, 64))->capture_default_str();
   cmd->callback([o] {
     const Package pkg = read_package(o->package);
     std::fprintf(stderr, "table1: scalp of %zu triangles, %zu roots\n", pkg.scalp.faces.size(), pkg.roots.size());
@@ -102,11 +123,15 @@ void add_bench_table1_command(CLI::App& bench) {
                    {"threads", r.threads}, {"ms_per_frame_1_thread", r.ms_per_frame_1_thread}, {"frames", r.frames}, {"substeps", r.substeps}, {"skeletons", r.skeletons},
                    {"scalp_contacts_per_frame", r.scalp_contacts_per_frame}, {"hair_pairs_per_frame", r.hair_pairs_per_frame},
                    {"hair_crossings_per_frame", r.hair_crossings_per_frame},
+                   {"ms_contended", r.ms_contended < 0 ? nlohmann::json(nullptr) : nlohmann::json(r.ms_contended)},
+                   {"ms_contended_1_thread", r.ms_contended_1_thread < 0 ? nlohmann::json(nullptr) : nlohmann::json(r.ms_contended_1_thread)},
                    {"paper_reported_s", r.paper_reported_s < 0 ? nlohmann::json(nullptr) : nlohmann::json(r.paper_reported_s)},
                    {"paper_reported_more_than", r.paper_reported_more_than}});
     const std::filesystem::path dir(o->out);
-    const nlohmann::json summary = {{"command", "hairsim bench table1 --package " + o->package + " --out " + o->out},
+    const nlohmann::json summary = {{"command", "hairsim bench table1 --package " + o->package + " --out " + o->out +
+                                                    (o->params.contend > 0 ? " --contend " + std::to_string(o->params.contend) : "")},
                                     {"scalp_faces", pkg.scalp.faces.size()}, {"frame_s", o->params.frame_s},
+                                    {"contend", o->params.contend},
                                     {"masses_per_skeleton", o->params.grow.masses},
                                     {"machine", {{"cpu", cpu_model()}, {"hardware_threads", hardware_threads()},
                                                  {"threads_used", table1_threads(o->params)}}},

@@ -5,6 +5,8 @@
 #include <limits>
 #include <unordered_map>
 
+#include "core/parallel_for.h"
+
 namespace hairlod {
 
 GuideTies tie_to_guides(const std::vector<Eigen::Vector3f>& guide_roots, int guide_masses,
@@ -90,22 +92,22 @@ void interpolate_strands(const GuideTies& t, const std::vector<Eigen::Vector3f>&
   }
   const Eigen::Vector3f* const g = guides.data();
   Eigen::Vector3f* const o = out.data();
-  const long long strands = (long long)t.strands();
-#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
-  for (long long r = 0; r < strands; ++r) {
-    const Eigen::Vector3f root = pose * t.root[size_t(r)];
-    const auto& gi = t.guide[size_t(r)];
-    const auto& wi = t.weight[size_t(r)];
-    const Eigen::Vector3f* b[3];
-    for (int i = 0; i < 3; ++i) b[i] = g + size_t(gi[size_t(i)]) * size_t(ng);
-    for (int k = 0; k < n; ++k) {
-      const int l = lower[size_t(k)];
-      const float f = frac[size_t(k)];
-      Eigen::Vector3f p = root;
-      for (int i = 0; i < 3; ++i) p += wi[size_t(i)] * ((1 - f) * b[i][l] + f * b[i][l + 1] - b[i][0]);
-      o[size_t(r) * size_t(n) + size_t(k)] = p;
+  parallel_ranges(threads, int(t.strands()), 64, [&](int first, int last) {
+    for (int r = first; r < last; ++r) {
+      const Eigen::Vector3f root = pose * t.root[size_t(r)];
+      const auto& gi = t.guide[size_t(r)];
+      const auto& wi = t.weight[size_t(r)];
+      const Eigen::Vector3f* b[3];
+      for (int i = 0; i < 3; ++i) b[i] = g + size_t(gi[size_t(i)]) * size_t(ng);
+      for (int k = 0; k < n; ++k) {
+        const int l = lower[size_t(k)];
+        const float f = frac[size_t(k)];
+        Eigen::Vector3f p = root;
+        for (int i = 0; i < 3; ++i) p += wi[size_t(i)] * ((1 - f) * b[i][l] + f * b[i][l + 1] - b[i][0]);
+        o[size_t(r) * size_t(n) + size_t(k)] = p;
+      }
     }
-  }
+  });
 }
 
 }  // namespace hairlod

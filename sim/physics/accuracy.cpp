@@ -1,7 +1,10 @@
 #include "sim/physics/accuracy.h"
 
+#include <atomic>
+
 #include "collision/hair_broad_phase.h"
 #include "collision/surface_crossings.h"
+#include "core/parallel_for.h"
 #include "sim/physics/forces.h"
 
 namespace hairlod {
@@ -19,10 +22,13 @@ FrameAccuracy AccuracyProbe::measure(const HairState& s, const Eigen::Isometry3d
   a.energy_j = total_energy(s, p);
   const Eigen::Isometry3d head_from_world = pose.inverse();
   const long masses = long(s.x.size());
-  int beneath = 0;
-#pragma omp parallel for schedule(static) num_threads(threads) reduction(+ : beneath) if (threads > 1)
-  for (long i = 0; i < masses; ++i)
-    if (!s.is_root(size_t(i)) && crossings_->beneath(head_from_world * s.x[size_t(i)], centre_)) ++beneath;
+  std::atomic<int> beneath{0};
+  parallel_ranges(threads, int(masses), 1024, [&](int first, int last) {
+    int b = 0;
+    for (int i = first; i < last; ++i)
+      if (!s.is_root(size_t(i)) && crossings_->beneath(head_from_world * s.x[size_t(i)], centre_)) ++b;
+    beneath += b;
+  });
   a.beneath = beneath;
   if (tolerance_m_ > 0) {
     StrandSet set;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdint>
 
+#include "core/parallel_for.h"
 #include "sim/physics/hair_contact.h"
 
 namespace hairlod {
@@ -34,8 +35,9 @@ int watch(HairState& s, BroadPhase method, double tolerance_m, int threads, std:
 void restore_lengths_outside(HairState& s, const StepInputs& in) {
   const ScalpContact::StepPoses end_poses(in.pose1, in.pose1);
   const int strands = s.strands();
-#pragma omp parallel for schedule(static) num_threads(in.threads) if (in.threads > 1)
-  for (int k = 0; k < strands; ++k) restore_lengths(s, in.scalp, end_poses, size_t(k), 0);
+  parallel_ranges(in.threads, strands, 4, [&](int first, int last) {
+    for (int k = first; k < last; ++k) restore_lengths(s, in.scalp, end_poses, size_t(k), 0);
+  });
 }
 
 PassesStats contact_and_length_passes(HairState& s, const StepInputs& in, BroadPhase method, double tolerance_m,
@@ -65,12 +67,13 @@ PassesStats contact_and_length_passes(HairState& s, const StepInputs& in, BroadP
       first[k] = std::min(first[k], size_t(i));
     }
     const int count = int(touched.size());
-#pragma omp parallel for schedule(dynamic, 4) num_threads(in.threads) if (in.threads > 1)
-    for (int t = 0; t < count; ++t) {
-      const size_t k = size_t(touched[size_t(t)]);
-      restore_lengths(s, in.scalp, end_poses, k, first[k]);
-      first[k] = SIZE_MAX;
-    }
+    parallel_ranges(in.threads, count, 4, [&](int from, int to) {
+      for (int t = from; t < to; ++t) {
+        const size_t k = size_t(touched[size_t(t)]);
+        restore_lengths(s, in.scalp, end_poses, k, first[k]);
+        first[k] = SIZE_MAX;
+      }
+    });
   }
   return st;
 }

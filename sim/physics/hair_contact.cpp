@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "core/parallel_for.h"
+
 namespace hairlod {
 namespace {
 
@@ -60,16 +62,17 @@ void push_apart(HairState& s, const std::vector<ClosePair>& pairs, double tolera
   const int count = int(moved.size());
   const int* const ids = moved.data();  // thread_local: the workers must not name them
   const Eigen::Vector3d* const from = before.data();
-#pragma omp parallel for schedule(static) num_threads(in.threads) if (in.threads > 1)
-  for (int m = 0; m < count; ++m) {
-    const size_t k = size_t(ids[m]);
-    // Put back out, the move is tested again: out of one face's plane can be into another part of
-    // the head (a crease, an ear); then the mass is not pushed at all (where it was is outside).
-    Eigen::Vector3d surface, normal;
-    if (push_out_of_scalp(*in.scalp, poses, *in.physics, from[k], s.x[k], nullptr) &&
-        in.scalp->reached(poses, from[k], s.x[k], surface, normal))
-      s.x[k] = from[k];
-  }
+  parallel_ranges(in.threads, count, 32, [&](int first, int last) {
+    for (int m = first; m < last; ++m) {
+      const size_t k = size_t(ids[m]);
+      // Put back out, the move is tested again: out of one face's plane can be into another part of
+      // the head (a crease, an ear); then the mass is not pushed at all (where it was is outside).
+      Eigen::Vector3d surface, normal;
+      if (push_out_of_scalp(*in.scalp, poses, *in.physics, from[k], s.x[k], nullptr) &&
+          in.scalp->reached(poses, from[k], s.x[k], surface, normal))
+        s.x[k] = from[k];
+    }
+  });
 }
 
 std::vector<ClosePair> find_close_pairs(HairState& s, BroadPhase method, double tolerance_m, int threads) {

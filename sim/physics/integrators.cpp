@@ -1,6 +1,9 @@
 #include "sim/physics/integrators.h"
 
+#include <atomic>
+
 #include "core/error.h"
+#include "core/parallel_for.h"
 #include "sim/physics/forces.h"
 
 namespace hairlod {
@@ -259,10 +262,13 @@ StepStats ftl_step(HairState& s, const StepInputs& in, StepScratch& w) {
   const ScalpContact::StepPoses poses(in.pose0, in.pose1), end_poses(in.pose1, in.pose1);
   constexpr int kBlock = 4;  // strands in lockstep
   const int strands = s.strands(), blocks = (strands + kBlock - 1) / kBlock;
-  int contacts = 0;
-#pragma omp parallel for schedule(guided) num_threads(in.threads) reduction(+ : contacts) if (in.threads > 1)
-  for (int b = 0; b < blocks; ++b)
-    contacts += ftl_strands(s, in, w, b * kBlock, std::min(kBlock, strands - b * kBlock), poses, end_poses);
+  std::atomic<int> contacts{0};
+  parallel_ranges(in.threads, blocks, 1, [&](int first, int last) {
+    int c = 0;
+    for (int b = first; b < last; ++b)
+      c += ftl_strands(s, in, w, b * kBlock, std::min(kBlock, strands - b * kBlock), poses, end_poses);
+    contacts += c;
+  });
   st.scalp_contacts += contacts;
   return st;
 }

@@ -52,6 +52,7 @@ RunSummary run_scene(const Scene& sc, const Package& package, const FrameSink& k
     const FrameStats stats = sim.advance();
     const double ms = ms_since(frame_start);
     out.timings.simulate_s += 1e-3 * ms, out.timings.max_frame_ms = std::max(out.timings.max_frame_ms, ms);
+    out.timings.frames_on_all_threads += sim.last_frame_threads() > 1;
     out.frames = frame;
     bool finite = true;
     for (const auto& x : s.x) finite = finite && x.allFinite();

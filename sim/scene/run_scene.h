@@ -41,6 +41,7 @@ struct RunTimings {
   double simulate_s = 0;  // the frames' steps only (not the accuracy report, nor what `keep` does)
   double measure_s = 0;   // the accuracy report
   double max_frame_ms = 0;
+  long long frames_on_all_threads = 0;  // the others ran on one (sim/scene/thread_choice.h)
 };
 
 struct RunSummary {

@@ -174,7 +174,8 @@ const Key<Scene> kTopKeys[] = {
                                "paper (semi-implicit Euler), verlet, implicit_euler, xpbd, ftl "
                                "(follow-the-leader): sim/physics/integrators.h"),
     key<&Scene::threads>("threads", "", closed(0, 1024),
-                         "strands stepped in parallel (0: every core); the frames do not depend on it"),
+                         "at most this many threads (0: every core); each frame runs on them or on one, "
+                         "whichever is measured faster; the frames do not depend on it"),
 };
 
 const Key<Scene> kHairKeys[] = {

@@ -157,7 +157,7 @@ struct Scene {
   ShellParams shell{0.002, 0.0001};
   OutputsSpec outputs;
   RenderSpec render;
-  int threads = 0;  // 0 .. 1024 strands stepped in parallel (0: every core); the frames do not depend on it
+  int threads = 0;  // 0 .. 1024 at most this many threads (0: every core): each frame on them or on one, as measured faster
   bool operator==(const Scene&) const = default;
 };
 

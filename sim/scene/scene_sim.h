@@ -27,6 +27,7 @@ class SceneSim {
 
   // One frame of scene.time.frame_s.
   FrameStats advance() { return stepper_->frame(s_); }
+  int last_frame_threads() const { return stepper_->last_frame_threads(); }
   double t_s() const { return stepper_->t_s(); }
 
   const HairState& state() const { return s_; }

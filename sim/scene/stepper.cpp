@@ -1,11 +1,14 @@
 #include "sim/scene/stepper.h"
 
+#include <chrono>
+
 #include "sim/physics/contact_passes.h"
 #include "sim/physics/hair_crossings.h"
 
 namespace hairlod {
 
-Stepper::Stepper(const StepperSetup& setup, PoseAt pose) : setup_(setup), pose_(std::move(pose)) {}
+Stepper::Stepper(const StepperSetup& setup, PoseAt pose)
+    : setup_(setup), pose_(std::move(pose)), choice_(setup.in.threads) {}
 
 int Stepper::hair_contacts(HairState& s) {
   last_pairs_ = setup_.hair ? resolve_hair_contacts(s, setup_.in, *setup_.hair, setup_.hair_tolerance_m) : 0;
@@ -35,6 +38,9 @@ FrameStats Stepper::substep(HairState& s) {
 }
 
 FrameStats Stepper::frame(HairState& s) {
+  const int threads = setup_.in.threads;
+  setup_.in.threads = last_threads_ = choice_.next();
+  const auto start = std::chrono::steady_clock::now();
   FrameStats out;
   if (setup_.hair_once_per_frame) {
     setup_.in.pose0 = setup_.in.pose1 = pose_(t_s());
@@ -47,6 +53,8 @@ FrameStats Stepper::frame(HairState& s) {
     out.hair_crossings_left += sub.hair_crossings_left;
   }
   out.last_hair_pairs = last_pairs_;
+  choice_.record(1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  setup_.in.threads = threads;
   return out;
 }
 

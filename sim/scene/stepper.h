@@ -15,6 +15,7 @@
 
 #include "sim/physics/hair_contact.h"
 #include "sim/physics/integrators.h"
+#include "sim/scene/thread_choice.h"
 
 namespace hairlod {
 
@@ -56,7 +57,10 @@ class Stepper {
   long steps() const { return steps_; }
   double t_s() const { return double(steps_) * setup_.in.dt; }
   double dt() const { return setup_.in.dt; }
-  void set_threads(int threads) { setup_.in.threads = threads; }
+  // At most this many threads a frame: frame() picks this many or one, by measured time
+  // (thread_choice.h); substep() alone uses this many.
+  void set_threads(int threads) { setup_.in.threads = threads, choice_ = ThreadChoice(threads); }
+  int last_frame_threads() const { return last_threads_; }
 
  private:
   int hair_contacts(HairState& s);
@@ -67,6 +71,8 @@ class Stepper {
   long steps_ = 0;
   StepScratch scratch_;
   std::vector<Eigen::Vector3d> start_;  // hair_continuous: positions at the substep's start
+  ThreadChoice choice_;
+  int last_threads_ = 1;
 };
 
 }  // namespace hairlod

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "core/busy_processes.h"
 #include "core/error.h"
 #include "core/machine.h"
 
@@ -81,15 +82,19 @@ Table1Row run_row(const Package& pkg, const Table1Params& prm, int workload, int
   stepper.set_threads(row.threads);
   long long contacts = 0, pairs = 0, crossings = 0;
   std::vector<double> ms, ms_one;
+  const auto timed = [](Stepper& st, HairState& h, std::vector<double>& into) {
+    const auto start = std::chrono::steady_clock::now();
+    const FrameStats stats = st.frame(h);
+    into.push_back(1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    return stats;
+  };
   for (int f = 0; f < row.frames; ++f) {
-    auto start = std::chrono::steady_clock::now();
-    const FrameStats stats = stepper.frame(s);
-    ms.push_back(1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    // Which of the two goes first alternates: the second of a pair finds the caches warmer
+    // (measured: up to 15 % on the smallest rows).
+    if (row.threads > 1 && f % 2 == 1) timed(stepper_one, one, ms_one);
+    const FrameStats stats = timed(stepper, s, ms);
     contacts += stats.scalp_contacts, pairs += stats.hair_pairs, crossings += stats.hair_crossings;
-    if (row.threads == 1) continue;
-    start = std::chrono::steady_clock::now();
-    stepper_one.frame(one);
-    ms_one.push_back(1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    if (row.threads > 1 && f % 2 == 0) timed(stepper_one, one, ms_one);
   }
   if (row.threads > 1 && one.x != s.x)
     throw Error("bench table1: " + row.workload + " " + row.collisions + " on " + std::to_string(row.threads) +
@@ -119,12 +124,23 @@ std::vector<Table1Row> run_table1(const Package& pkg, const Table1Params& prm, c
       for (int method = 0; method < 3; ++method) {
         if (method == 2 && collisions < 2) continue;  // the continuous option is hair-hair's
         rows.push_back(run_row(pkg, prm, workload, collisions, method == 0, method == 2));
-        const Table1Row& r = rows.back();
+        Table1Row& r = rows.back();
+        if (prm.contend > 0 && method > 0) {
+          const BusyProcesses busy(prm.contend);
+          const Table1Row c = run_row(pkg, prm, workload, collisions, false, method == 2);
+          r.ms_contended = c.ms_per_frame, r.ms_contended_1_thread = c.ms_per_frame_1_thread;
+        }
         char line[192];
         std::snprintf(line, sizeof line, "%-12s %-5s %-15s %9.3f ms/frame on %d thread%s (1 thread: %.3f; %d skeletons, %d substeps)",
                       r.workload.c_str(), r.collisions.c_str(), r.method.c_str(), r.ms_per_frame, r.threads,
                       r.threads > 1 ? "s" : "", r.ms_per_frame_1_thread, r.skeletons, r.substeps);
         progress(line);
+        if (r.ms_contended >= 0) {
+          std::snprintf(line, sizeof line, "%-12s %-5s %-15s %9.3f ms/frame beside %d busy process%s (1 thread: %.3f)",
+                        r.workload.c_str(), r.collisions.c_str(), r.method.c_str(), r.ms_contended, prm.contend,
+                        prm.contend > 1 ? "es" : "", r.ms_contended_1_thread);
+          progress(line);
+        }
       }
   return rows;
 }

@@ -35,6 +35,7 @@ struct Table1Params {
   int paper_substeps = 0;
   int fast_substeps = 1;
   int threads = 0;              // ours: strands in parallel (0: every core); also timed on one thread
+  int contend = 0;              // > 0: ours timed once more with this many busy processes beside it
   GrowParams grow;              // strands and skeletons_per_root set per row
   HairPhysics physics;
   double hair_tolerance_m = 0.002;
@@ -47,6 +48,7 @@ struct Table1Row {
   std::string method;      // "paper", "fast" or "fast_continuous"
   double ms_per_frame = 0; // median over the measured frames, on `threads`
   double ms_per_frame_1_thread = 0;  // the same run on one thread, frame for frame in turn with it
+  double ms_contended = -1, ms_contended_1_thread = -1;  // both again beside `contend` busy processes (-1: not run)
   int frames = 0, substeps = 0, skeletons = 0, threads = 1;
   double scalp_contacts_per_frame = 0, hair_pairs_per_frame = 0;
   double hair_crossings_per_frame = 0;  // fast_continuous: segment pairs kept from passing through

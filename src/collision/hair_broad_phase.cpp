@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "core/parallel_for.h"
 
 namespace hairlod {
 namespace {
@@ -200,12 +201,11 @@ void uniform_grid(const StrandSet& set, double tol, Close& close, std::vector<Cl
   } else {
     std::vector<std::vector<ClosePair>> parts(static_cast<size_t>(chunks));
     std::vector<long long> tests(static_cast<size_t>(chunks), 0);
-#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
-    for (int c = 0; c < chunks; ++c) {
+    parallel_for(threads, chunks, [&](int c) {
       Close local{close.p, close.tol2};
       sweep(E, n, cut[size_t(c)], cut[size_t(c) + 1], rows, local, parts[size_t(c)]);
       tests[size_t(c)] = local.tests;
-    }
+    });
     for (int c = 0; c < chunks; ++c) {
       out.insert(out.end(), parts[size_t(c)].begin(), parts[size_t(c)].end());
       close.tests += tests[size_t(c)];
