@@ -13,8 +13,9 @@
 // the next (8 frames up to 256), so a loaded machine pays for at most one
 // losing frame in 256 once settled, and a freed one is found again within
 // 256 frames. Three frames in a row 30 % slower than the recent ones (a
-// program started beside us) bring the next trial forward. Results do not depend on the count (every parallel loop's
-// items write only what they own), so the choice never changes a frame.
+// program started beside us) bring the next trial forward. Results do not
+// depend on the count (every parallel loop's items write only what they
+// own), so the choice never changes a frame.
 #include <algorithm>
 #include <array>
 
@@ -54,8 +55,6 @@ class ThreadChoice {
     }
     until_trial_ = wait_;
   }
-
-  int max_threads() const { return max_; }
 
  private:
   static constexpr double kWin = 0.85;     // a trial must be this much faster to switch (frames vary)
