@@ -7,13 +7,17 @@
 // the region waits for the worker that core runs only part of the time
 // (Table 1's 100 clusters with scalp contact: 5.3 ms a frame on 2 threads
 // against 2.7 on one, with a busy loop beside it). Here the items are
-// claimed one at a time from a shared counter, by the caller too, and the
-// call returns when every item is done, not when every worker has come: a
-// worker that wakes late finds nothing left, and the caller has done its
-// share. Only an item a worker holds while it is descheduled is waited for.
-// Workers spin for a few microseconds after their last item (the next loop
-// of a substep follows at once), then sleep on a futex, so they do not take
-// a busy core's time from the program that needs it.
+// claimed one at a time from one atomic word, by the caller too (from the
+// front; workers from the back, so each thread meets much the same items
+// from call to call), and the call returns when every item is done, not
+// when every worker has come: a worker that wakes late finds nothing left,
+// and the caller has done its share. Only an item a worker holds while it
+// is descheduled is waited for. Workers spin for 1 ms after their last item
+// (a substep's loops follow each other closer than that), then sleep on a
+// condition variable, so an idle pool takes no core's time. On its own this
+// still loses to one thread beside a busy process on some rows: the
+// stepper's choice of threads per frame (sim/scene/thread_choice.h) is the
+// other half.
 //
 // Items may run in any order and on any thread; a body writes only what its
 // item owns, so results do not depend on the threads. A call from inside a
