@@ -117,15 +117,16 @@ void add_bench_table1_command(CLI::App& bench) {
     const Package pkg = read_package(o->package);
     std::fprintf(stderr, "table1: scalp of %zu triangles, %zu roots\n", pkg.scalp.faces.size(), pkg.roots.size());
     const auto rows = run_table1(pkg, o->params, [](const std::string& s) { std::fprintf(stderr, "table1: %s\n", s.c_str()); });
+    const auto or_null = [](double x) { return x < 0 ? nlohmann::json(nullptr) : nlohmann::json(x); };  // -1: not run
     nlohmann::json j = nlohmann::json::array();
     for (const auto& r : rows)
       j.push_back({{"workload", r.workload}, {"collisions", r.collisions}, {"method", r.method}, {"ms_per_frame", r.ms_per_frame},
                    {"threads", r.threads}, {"ms_per_frame_1_thread", r.ms_per_frame_1_thread}, {"frames", r.frames}, {"substeps", r.substeps}, {"skeletons", r.skeletons},
                    {"scalp_contacts_per_frame", r.scalp_contacts_per_frame}, {"hair_pairs_per_frame", r.hair_pairs_per_frame},
                    {"hair_crossings_per_frame", r.hair_crossings_per_frame},
-                   {"ms_contended", r.ms_contended < 0 ? nlohmann::json(nullptr) : nlohmann::json(r.ms_contended)},
-                   {"ms_contended_1_thread", r.ms_contended_1_thread < 0 ? nlohmann::json(nullptr) : nlohmann::json(r.ms_contended_1_thread)},
-                   {"paper_reported_s", r.paper_reported_s < 0 ? nlohmann::json(nullptr) : nlohmann::json(r.paper_reported_s)},
+                   {"ms_contended", or_null(r.ms_contended)},
+                   {"ms_contended_1_thread", or_null(r.ms_contended_1_thread)},
+                   {"paper_reported_s", or_null(r.paper_reported_s)},
                    {"paper_reported_more_than", r.paper_reported_more_than}});
     const std::filesystem::path dir(o->out);
     const nlohmann::json summary = {{"command", "hairsim bench table1 --package " + o->package + " --out " + o->out +

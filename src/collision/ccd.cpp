@@ -23,7 +23,7 @@ constexpr int kKrawczykEverySplits = 4;  // measured: more often costs more than
 // A min-heap on t0; of boxes with the same t0 the most split first (depth first there: a contact
 // is reached down one path instead of across every box at that time). The order changes neither
 // the answer nor the time of impact (every box at the least t0 is done before any later one),
-// only how many boxes a contact takes (measured: 12.6 to 5.9 a query on erleben-spikes edge-edge).
+// only how many boxes a contact takes (measured: 15.4 to 12.6 a query on erleben-spikes edge-edge).
 struct LaterFirst {
   bool operator()(const Box& a, const Box& b) const { return a.t0 > b.t0 || (a.t0 == b.t0 && a.splits < b.splits); }
 };
@@ -81,27 +81,30 @@ struct Primitives {
     };
     const std::array<Term, 6> vf = {{{0, 1}, {1, -1}, {1, u}, {1, v}, {2, -u}, {3, -v}}};
     const std::array<Term, 6> ee = {{{0, 1}, {0, -u}, {1, u}, {2, -1}, {2, v}, {3, -v}}};
-    // A filter first: the same 19 terms summed in doubles. Each product rounds twice and the sum
-    // 18 times, each by at most 2^-53 of what it rounds (and 2^-1074 in the subnormals), so the
-    // error stays under 24 x 2^-53 of the terms' absolute sum; beyond twice that the sign is known.
-    double sum = -offset, magnitude = std::abs(offset);
+    // The 18 products a b c, each of three doubles (the offset comes on top).
+    std::array<std::array<double, 3>, 18> products;
+    size_t n = 0;
     for (const Term& term : vertex_face ? vf : ee) {
       const MovingPoint& m_i = m[size_t(term.point)];
-      for (const double x : {term.w * m_i.t0[k], -t * term.w * m_i.t0[k], t * term.w * m_i.t1[k]})
-        sum += x, magnitude += std::abs(x);
+      products[n++] = {1, term.w, m_i.t0[k]};
+      products[n++] = {-t, term.w, m_i.t0[k]};
+      products[n++] = {t, term.w, m_i.t1[k]};
+    }
+    // A filter first: the terms summed in doubles. Each product rounds twice and the sum 18 times,
+    // each by at most 2^-53 of what it rounds (and 2^-1074 in the subnormals), so the error stays
+    // under 24 x 2^-53 of the terms' absolute sum; beyond twice that the sign is known.
+    double sum = -offset, magnitude = std::abs(offset);
+    for (const auto& [a, b, c] : products) {
+      const double x = a * b * c;
+      sum += x, magnitude += std::abs(x);
     }
     const double bound = 48 * 0x1p-53 * magnitude + 64 * std::numeric_limits<double>::denorm_min();
     if (sum > bound) return 1;
     if (sum < -bound) return -1;
     Expansion x;
     x.add(-offset);
-    for (const Term& term : vertex_face ? vf : ee) {
-      if (term.w == 0) continue;
-      const MovingPoint& m_i = m[size_t(term.point)];
-      x.add_product(1, term.w, m_i.t0[k]);
-      x.add_product(-t, term.w, m_i.t0[k]);
-      x.add_product(t, term.w, m_i.t1[k]);
-    }
+    for (const auto& [a, b, c] : products)
+      if (b != 0) x.add_product(a, b, c);
     return x.sign();
   }
   // Two of the points are one primitive, two (or one) the other: their swept boxes.
@@ -249,6 +252,7 @@ CcdResult solve(const Primitives& q, const CcdParams& p) {
   Vec3 largest = Vec3::Zero();
   for (const MovingPoint& m : q.m) largest = largest.cwiseMax(m.t0.cwiseAbs()).cwiseMax(m.t1.cwiseAbs());
   const Vec3 rounding = 128 * std::ldexp(1.0, -52) * largest, reach = Vec3::Constant(p.separation_m) + rounding;
+  const Vec3 near = reach + Vec3::Constant(p.tolerance_m);  // a corner this near zero accepts its box
   Vec3 lo_a, hi_a, lo_b, hi_b;
   q.swept_boxes(lo_a, hi_a, lo_b, hi_b);
   for (int k = 0; k < 3; ++k)
@@ -301,7 +305,6 @@ CcdResult solve(const Primitives& q, const CcdParams& p) {
     // contact is accepted without first being cut down to a tolerance-sized box (102 boxes on each
     // true contact of erleben-wedges vertex-face, 1 now).
     bool within_tolerance = ((hi - lo).array() < p.tolerance_m).all();
-    const Vec3 near = reach + Vec3::Constant(p.tolerance_m);
     for (int c = 0; c < 8 && !within_tolerance; c += 2)  // the corners at t0, the time reported
       within_tolerance = (f[size_t(c)].cwiseAbs().array() <= near.array()).all() &&
                          (!q.vertex_face || (c & 2 ? b.u1 : b.u0) + (c & 4 ? b.v1 : b.v0) <= 1);
