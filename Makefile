@@ -8,7 +8,7 @@ DEBIAN_PACKAGES := \
   libeigen3-dev libfcl-dev libccd-dev libassimp-dev libopenmesh-dev \
   libgtest-dev googletest libcli11-dev nlohmann-json3-dev libstb-dev libtinygltf-dev \
   python3-matplotlib libegl-dev libopengl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri nodejs \
-  libglfw3-dev xvfb xauth \
+  libglfw3-dev xvfb xauth libbullet-dev \
   assimp-testmodels
 
 PRESET ?= release

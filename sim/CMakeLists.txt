@@ -3,7 +3,7 @@
 #   physics  state, forces, integrators, contacts: Eigen and src/collision only
 #   scene    the scene file, head motion, growing skeletons, the stepper
 #   lod      levels of detail: geometry, selection, guides, how hair is drawn
-#   studies  Table 1, the stability study, the level plan
+#   studies  Table 1, the stability study, the level plan, scale
 #   cli      the commands and hairsim's main
 set(HAIRLOD_SIM_INCLUDES ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
 
@@ -47,16 +47,20 @@ target_link_libraries(hairlod_lod PUBLIC hairlod_scene hairlod_render PRIVATE Op
 
 add_library(hairlod_studies STATIC
   studies/bench_stability.cpp
+  studies/bench_bullet.cpp
+  studies/bench_scale.cpp
   studies/bench_table1.cpp
   studies/lod_plan.cpp
 )
 target_include_directories(hairlod_studies PUBLIC ${HAIRLOD_SIM_INCLUDES})
-target_link_libraries(hairlod_studies PUBLIC hairlod_lod hairlod_scene hairlod_physics PRIVATE hairlod_warnings)
+target_link_libraries(hairlod_studies PUBLIC hairlod_lod hairlod_scene hairlod_physics PRIVATE PkgConfig::BULLET hairlod_warnings)
 
 add_library(hairlod_sim_cli STATIC
+  cli/bullet_command.cpp
   cli/guides_command.cpp
   cli/plan_command.cpp
   cli/run_command.cpp
+  cli/scale_command.cpp
   cli/stability_command.cpp
   cli/table1_command.cpp
   cli/view_command.cpp

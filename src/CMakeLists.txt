@@ -1,8 +1,10 @@
 # hairlod_threads: the pool every parallel loop runs on (core/parallel_for.h)
-# and the busy processes of --contend; below everything else.
+# with the busy processes of --contend and the memory bandwidth probe; below
+# everything else.
 find_package(Threads REQUIRED)
 add_library(hairlod_threads STATIC
   core/busy_processes.cpp
+  core/memory_bandwidth.cpp
   core/parallel_for.cpp
 )
 target_include_directories(hairlod_threads PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

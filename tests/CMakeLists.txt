@@ -12,6 +12,7 @@ add_executable(hairlod_tests
   src/collision/test_surface_crossings.cpp
   src/collision/test_swept_point_scalp.cpp
   src/reference/test_fcl_ccd_referees.cpp
+  src/core/test_memory_bandwidth.cpp
   src/core/test_parallel_for.cpp
   src/core/test_sha256.cpp
   src/geometry/test_cut_level_set.cpp

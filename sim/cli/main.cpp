@@ -5,9 +5,11 @@
 
 #include "cli/run_cli.h"
 #include "core/version.h"
+#include "sim/cli/bullet_command.h"
 #include "sim/cli/guides_command.h"
 #include "sim/cli/plan_command.h"
 #include "sim/cli/run_command.h"
+#include "sim/cli/scale_command.h"
 #include "sim/cli/view_command.h"
 #include "sim/cli/stability_command.h"
 #include "sim/cli/table1_command.h"
@@ -31,9 +33,11 @@ int main(int argc, char** argv) {
   hairlod::add_plan_command(app);
   hairlod::add_guides_command(app);
   hairlod::add_view_command(app);
-  CLI::App* bench = app.add_subcommand("bench", "Benchmarks: the paper's Table 1, integrator stability");
+  CLI::App* bench = app.add_subcommand("bench", "Benchmarks: the paper's Table 1, integrator stability, a full head at scale, Bullet as a peer");
   bench->require_subcommand(1);
   hairlod::add_bench_table1_command(*bench);
   hairlod::add_bench_stability_command(*bench);
+  hairlod::add_bench_scale_command(*bench);
+  hairlod::add_bench_bullet_command(*bench);
   return hairlod::run_cli(app, argc, argv);
 }

@@ -6,6 +6,7 @@
 #include <unordered_map>
 
 #include "core/parallel_for.h"
+#include "sim/lod/hair_geometry.h"
 
 namespace hairlod {
 
@@ -77,35 +78,80 @@ GuideTies tie_to_guides(const std::vector<Eigen::Vector3f>& guide_roots, int gui
   return t;
 }
 
-void interpolate_strands(const GuideTies& t, const std::vector<Eigen::Vector3f>& guides, const Eigen::Isometry3f& pose,
-                         std::vector<Eigen::Vector3f>& out, int threads) {
-  const int n = t.render_points, ng = t.guide_masses;
-  out.resize(t.strands() * size_t(n));
-  if (n < 2 || ng < 2) return;
-  // Each render point's place between two guide masses, the same for all strands.
-  std::vector<int> lower(static_cast<size_t>(n));
-  std::vector<float> frac(static_cast<size_t>(n));
+namespace {
+
+// Every guide's shape at the render points, the same for all strands tied to
+// it: shape[g n + k] = g[k'] - g[0], linear between the two guide masses at
+// k' = k (ng - 1) / (n - 1). Made once a frame (guides x n points), so a
+// render point is its root plus three weighted shapes.
+void guide_shapes(const GuideTies& t, const std::vector<Eigen::Vector3f>& guides, std::vector<Eigen::Vector3f>& shape,
+                  int threads) {
+  const int n = t.render_points, ng = t.guide_masses, count = int(guides.size()) / ng;
+  // Where each render point falls between guide masses: the caller's own
+  // (sized once), named by reference for the workers (a thread_local named
+  // in the loop would be each worker's).
+  thread_local std::vector<int> lower_storage;
+  thread_local std::vector<float> frac_storage;
+  std::vector<int>& lower = lower_storage;
+  std::vector<float>& frac = frac_storage;
+  lower.resize(size_t(n)), frac.resize(size_t(n));
   for (int k = 0; k < n; ++k) {
     const float s = float(k) * float(ng - 1) / float(n - 1);
     lower[size_t(k)] = std::min(int(s), ng - 2);
     frac[size_t(k)] = s - float(lower[size_t(k)]);
   }
-  const Eigen::Vector3f* const g = guides.data();
-  Eigen::Vector3f* const o = out.data();
-  parallel_ranges(threads, int(t.strands()), 64, [&](int first, int last) {
-    for (int r = first; r < last; ++r) {
-      const Eigen::Vector3f root = pose * t.root[size_t(r)];
-      const auto& gi = t.guide[size_t(r)];
-      const auto& wi = t.weight[size_t(r)];
-      const Eigen::Vector3f* b[3];
-      for (int i = 0; i < 3; ++i) b[i] = g + size_t(gi[size_t(i)]) * size_t(ng);
+  shape.resize(size_t(count) * size_t(n));
+  parallel_ranges(threads, count, 256, [&](int first, int last) {
+    for (int g = first; g < last; ++g) {
+      const Eigen::Vector3f* b = guides.data() + size_t(g) * size_t(ng);
       for (int k = 0; k < n; ++k) {
         const int l = lower[size_t(k)];
         const float f = frac[size_t(k)];
-        Eigen::Vector3f p = root;
-        for (int i = 0; i < 3; ++i) p += wi[size_t(i)] * ((1 - f) * b[i][l] + f * b[i][l + 1] - b[i][0]);
-        o[size_t(r) * size_t(n) + size_t(k)] = p;
+        shape[size_t(g) * size_t(n) + size_t(k)] = (1 - f) * b[l] + f * b[l + 1] - b[0];
       }
+    }
+  });
+}
+
+// Render strand r's points into p[0 .. n).
+void strand_points(const GuideTies& t, const std::vector<Eigen::Vector3f>& shape, const Eigen::Isometry3f& pose, int r,
+                   Eigen::Vector3f* p) {
+  const size_t n = size_t(t.render_points);
+  const Eigen::Vector3f root = pose * t.root[size_t(r)];
+  const auto& gi = t.guide[size_t(r)];
+  const auto& w = t.weight[size_t(r)];
+  const Eigen::Vector3f *a = &shape[size_t(gi[0]) * n], *b = &shape[size_t(gi[1]) * n], *c = &shape[size_t(gi[2]) * n];
+  for (size_t k = 0; k < n; ++k) p[k] = root + w[0] * a[k] + w[1] * b[k] + w[2] * c[k];
+}
+
+}  // namespace
+
+void interpolate_strands(const GuideTies& t, const std::vector<Eigen::Vector3f>& guides, const Eigen::Isometry3f& pose,
+                         std::vector<Eigen::Vector3f>& out, int threads) {
+  const int n = t.render_points;
+  out.resize(t.strands() * size_t(n));
+  if (n < 2 || t.guide_masses < 2) return;
+  thread_local std::vector<Eigen::Vector3f> shape_storage;  // sized once
+  std::vector<Eigen::Vector3f>& shape = shape_storage;      // the caller's, for the workers too
+  guide_shapes(t, guides, shape, threads);
+  parallel_ranges(threads, int(t.strands()), 64, [&](int first, int last) {
+    for (int r = first; r < last; ++r) strand_points(t, shape, pose, r, out.data() + size_t(r) * size_t(n));
+  });
+}
+
+void interpolate_strand_lines(const GuideTies& t, const std::vector<Eigen::Vector3f>& guides,
+                              const Eigen::Isometry3f& pose, float* vertices, int threads) {
+  const int n = t.render_points;
+  if (n < 2 || t.guide_masses < 2) return;
+  thread_local std::vector<Eigen::Vector3f> shape_storage;  // sized once
+  std::vector<Eigen::Vector3f>& shape = shape_storage;      // the caller's, for the workers too
+  guide_shapes(t, guides, shape, threads);
+  parallel_ranges(threads, int(t.strands()), 64, [&](int first, int last) {
+    thread_local std::vector<Eigen::Vector3f> p;  // one strand's points, then its lines (sized once a thread)
+    p.resize(size_t(n));
+    for (int r = first; r < last; ++r) {
+      strand_points(t, shape, pose, r, p.data());
+      write_strand_line_vertices(p.data(), n, vertices + size_t(r) * size_t(n) * 6);
     }
   });
 }

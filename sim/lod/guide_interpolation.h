@@ -35,4 +35,13 @@ GuideTies tie_to_guides(const std::vector<Eigen::Vector3f>& guide_roots, int gui
 void interpolate_strands(const GuideTies& ties, const std::vector<Eigen::Vector3f>& guides,
                          const Eigen::Isometry3f& pose, std::vector<Eigen::Vector3f>& out, int threads = 1);
 
+// The same strands straight into a GL LINES vertex buffer, laid out as
+// write_strand_lines (hair_geometry.h) lays out interpolate_strands' points
+// (the same floats): per point its POSITION, then its NORMAL (the strand's
+// tangent), 6 floats, strand after strand. `vertices` holds strands() x
+// render_points x 6 floats: a persistently mapped buffer, or one of two;
+// nothing is allocated. Indices: strand_line_indices, made once.
+void interpolate_strand_lines(const GuideTies& ties, const std::vector<Eigen::Vector3f>& guides,
+                              const Eigen::Isometry3f& pose, float* vertices, int threads = 1);
+
 }  // namespace hairlod

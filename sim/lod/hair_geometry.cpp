@@ -1,5 +1,7 @@
 #include "sim/lod/hair_geometry.h"
 
+#include <cmath>
+
 #include "gl/hair_textures.h"
 #include "gl/package_format.h"
 
@@ -29,19 +31,29 @@ std::vector<GlPrimitive> posed_head_primitives(const Package& package, const Eig
           triangle_mesh_primitive(package_format::kScalp, posed(package.scalp, pose))};
 }
 
+void write_strand_line_vertices(const Eigen::Vector3f* x, int n, float* v) {
+  for (int i = 0; i < n; ++i, v += 6) {
+    Eigen::Vector3f t = i + 1 == n ? Eigen::Vector3f(x[i] - x[i - 1]) : Eigen::Vector3f(x[i + 1] - x[i]);
+    const float t2 = t.squaredNorm();
+    t = t2 > 0 ? Eigen::Vector3f(t / std::sqrt(t2)) : Eigen::Vector3f::UnitY();
+    v[0] = x[i].x(), v[1] = x[i].y(), v[2] = x[i].z(), v[3] = t.x(), v[4] = t.y(), v[5] = t.z();
+  }
+}
+
+void strand_line_indices(size_t strands, int n, std::vector<uint32_t>& indices) {
+  indices.resize(strands * size_t(n - 1) * 2);
+  uint32_t* out = indices.data();
+  for (size_t s = 0; s < strands; ++s)
+    for (int i = 0; i + 1 < n; ++i) *out++ = uint32_t(s * size_t(n) + size_t(i)), *out++ = uint32_t(s * size_t(n) + size_t(i) + 1);
+}
+
 void write_strand_lines(const std::vector<Eigen::Vector3f>& x, int n, GlPrimitive& p) {
   set_layout(p, "strands", GlMode::lines, {{"POSITION", 3}, {"NORMAL", 3}});
+  const size_t strands = x.size() / size_t(n);
   p.vertices.resize(x.size() * 6);
-  p.indices.clear();
-  p.indices.reserve(x.size() * 2);
-  for (size_t i = 0; i < x.size(); ++i) {
-    const bool last = (i + 1) % size_t(n) == 0;
-    Eigen::Vector3f t = last ? Eigen::Vector3f(x[i] - x[i - 1]) : Eigen::Vector3f(x[i + 1] - x[i]);
-    t = t.norm() > 0 ? t.normalized() : Eigen::Vector3f::UnitY();
-    float* v = &p.vertices[6 * i];
-    v[0] = x[i].x(), v[1] = x[i].y(), v[2] = x[i].z(), v[3] = t.x(), v[4] = t.y(), v[5] = t.z();
-    if (!last) p.indices.push_back(uint32_t(i)), p.indices.push_back(uint32_t(i + 1));
-  }
+  // The counts fix the indices: x.size() points in 2 (x.size() - strands) indices.
+  if (p.indices.size() != 2 * (x.size() - strands)) strand_line_indices(strands, n, p.indices);
+  for (size_t s = 0; s < strands; ++s) write_strand_line_vertices(&x[s * size_t(n)], n, &p.vertices[6 * s * size_t(n)]);
   // The hair textures' colour, so a segment keeps its colour when its level changes.
   const HairTextureParams hair;
   std::copy(hair.colour, hair.colour + 3, p.colour);

@@ -1,6 +1,8 @@
 #include "sim/physics/integrators.h"
 
+#include <algorithm>
 #include <atomic>
+#include <cstdint>
 
 #include "core/error.h"
 #include "core/parallel_for.h"
@@ -189,7 +191,7 @@ StepStats xpbd_step(HairState& s, const StepInputs& in, StepScratch& w) {
   return st;
 }
 
-// Follow-the-leader on strands [first, first + count): pin the roots,
+// Follow-the-leader on the strands strand[0 .. count): pin the roots,
 // predict, then from the roots place each mass at rest length from its
 // parent, with scalp contact inside the sweep; velocities last. Reads and
 // writes only these strands' masses, so blocks can run in parallel. The
@@ -197,7 +199,7 @@ StepStats xpbd_step(HairState& s, const StepInputs& in, StepScratch& w) {
 // strand's sweep is one chain of dependent square roots and divisions, and
 // interleaving independent chains lets them overlap. Returns the scalp
 // contacts.
-int ftl_strands(HairState& s, const StepInputs& in, StepScratch& w, int first, int count,
+int ftl_strands(HairState& s, const StepInputs& in, StepScratch& w, const int* strand, int count,
                 const ScalpContact::StepPoses& poses, const ScalpContact::StepPoses& end_poses) {
   const HairPhysics& p = *in.physics;
   const double dt = in.dt;
@@ -205,8 +207,10 @@ int ftl_strands(HairState& s, const StepInputs& in, StepScratch& w, int first, i
   std::vector<Vec3>& predicted = w.predicted;
   // The forces here, on the thread that uses them (unless the paper's
   // contact response, a pass over every mass, has already added to them).
-  if (!paper_contact_applies(in)) external_forces(s, p, w.f, {first, count});
-  for (int k = first; k < first + count; ++k) {
+  if (!paper_contact_applies(in))
+    for (int j = 0; j < count; ++j) external_forces(s, p, w.f, {strand[j], 1});
+  for (int j = 0; j < count; ++j) {
+    const int k = strand[j];
     const size_t base = size_t(k) * n;
     for (size_t i = base; i < base + n; ++i) w.x_prev[i] = s.x[i];
     for (size_t i = base + 1; i < base + n; ++i) predicted[i] = s.x[i] + dt * s.v[i] + dt * dt / s.mass_kg * w.f[i];
@@ -221,8 +225,8 @@ int ftl_strands(HairState& s, const StepInputs& in, StepScratch& w, int first, i
   const bool collide = in.scalp && in.response == ContactResponse::projection;
   int contacts = 0;
   for (size_t m = 1; m < n; ++m)
-    for (int k = first; k < first + count; ++k) {
-      const size_t i = size_t(k) * n + m;
+    for (int j = 0; j < count; ++j) {
+      const size_t i = size_t(strand[j]) * n + m;
       s.x[i] = restore(i);
       // A mass whose whole move, from where it was to where the length puts
       // it, meets no scalp stays outside (its move is one query). Otherwise
@@ -241,8 +245,8 @@ int ftl_strands(HairState& s, const StepInputs& in, StepScratch& w, int first, i
       else push_out_of_scalp(*in.scalp, end_poses, p, s.x[i - 1], s.x[i], nullptr, true);
     }
   // v_i = (x_i - x_prev_i) / dt - damping * d_{i+1} / dt, d = the child's correction.
-  for (int k = first; k < first + count; ++k)
-    for (size_t i = size_t(k) * n + 1, last = size_t(k + 1) * n; i < last; ++i) {
+  for (int j = 0; j < count; ++j)
+    for (size_t i = size_t(strand[j]) * n + 1, last = size_t(strand[j] + 1) * n; i < last; ++i) {
       Vec3 v = (s.x[i] - w.x_prev[i]) / dt;
       if (i + 1 < last) v -= in.ftl_damping * (s.x[i + 1] - predicted[i + 1]) / dt;
       s.v[i] = v;
@@ -262,11 +266,13 @@ StepStats ftl_step(HairState& s, const StepInputs& in, StepScratch& w) {
   const ScalpContact::StepPoses poses(in.pose0, in.pose1), end_poses(in.pose1, in.pose1);
   constexpr int kBlock = 4;  // strands in lockstep
   const int strands = s.strands(), blocks = (strands + kBlock - 1) / kBlock;
+  if (w.strand_order.size() != size_t(strands)) w.strand_order = strands_by_root(s);
   std::atomic<int> contacts{0};
   parallel_ranges(in.threads, blocks, 1, [&](int first, int last) {
     int c = 0;
     for (int b = first; b < last; ++b)
-      c += ftl_strands(s, in, w, b * kBlock, std::min(kBlock, strands - b * kBlock), poses, end_poses);
+      c += ftl_strands(s, in, w, w.strand_order.data() + b * kBlock, std::min(kBlock, strands - b * kBlock), poses,
+                       end_poses);
     contacts += c;
   });
   st.scalp_contacts += contacts;
@@ -274,6 +280,28 @@ StepStats ftl_step(HairState& s, const StepInputs& in, StepScratch& w) {
 }
 
 }  // namespace
+
+std::vector<int> strands_by_root(const HairState& s) {
+  Eigen::AlignedBox3d box;
+  for (const auto& r : s.root_head) box.extend(r);
+  const Vec3 scale = 1023.0 * box.sizes().cwiseMax(1e-12).cwiseInverse();
+  const auto spread = [](uint64_t v) {  // 10 bits to every third of 30
+    v &= 0x3ff;
+    v = (v | (v << 16)) & 0x30000ff;
+    v = (v | (v << 8)) & 0x300f00f;
+    v = (v | (v << 4)) & 0x30c30c3;
+    return (v | (v << 2)) & 0x9249249;
+  };
+  std::vector<std::pair<uint64_t, int>> keyed(s.root_head.size());
+  for (size_t k = 0; k < keyed.size(); ++k) {
+    const Vec3 q = (s.root_head[k] - box.min()).cwiseProduct(scale);
+    keyed[k] = {spread(uint64_t(q.x())) | spread(uint64_t(q.y())) << 1 | spread(uint64_t(q.z())) << 2, int(k)};
+  }
+  std::sort(keyed.begin(), keyed.end());
+  std::vector<int> order(keyed.size());
+  for (size_t k = 0; k < keyed.size(); ++k) order[k] = keyed[k].second;
+  return order;
+}
 
 const char* integrator_name(Integrator i) {
   switch (i) {

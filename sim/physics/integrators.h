@@ -55,10 +55,19 @@ struct StepStats {
 // Reused buffers (no allocation per step once sized).
 struct StepScratch {
   std::vector<Eigen::Vector3d> f, x_prev, a_prev, v_now, predicted;
+  std::vector<int> strand_order;  // ftl: strands_by_root, made at the first step
   std::vector<double> lambda;  // xpbd: per segment
   BlockBand band;              // implicit Euler: one strand's system
   Eigen::VectorXd rhs;
 };
+
+// Every strand once, neighbours on the head next to each other: sorted by
+// the Morton code of the root (head frame, 10 bits an axis over the roots'
+// box). Follow-the-leader steps its strands in this order, so the strands
+// stepped together query the same part of the scalp's collision grid while
+// it is in cache; the strands are independent in that step, so the order
+// changes no result.
+std::vector<int> strands_by_root(const HairState& s);
 
 StepStats step(Integrator method, HairState& s, const StepInputs& in, StepScratch& scratch);
 

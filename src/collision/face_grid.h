@@ -12,6 +12,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 namespace hairlod {
@@ -22,6 +23,11 @@ struct FaceGrid {
   Eigen::Vector3i dims = Eigen::Vector3i::Zero();
   std::vector<int> first;  // cell c's faces: faces[first[c], first[c + 1])
   std::vector<int> faces;
+  // Bit c % 64 of word c / 64: cell c lists a face. 64 times smaller than
+  // `first`, so a query that meets empty cells (most of a hair's masses, off
+  // the surface) reads memory that stays in cache.
+  std::vector<uint64_t> occupied;
+  bool any(int c) const { return (occupied[size_t(c) >> 6] >> (c & 63)) & 1; }
 
   // Cell index range [lo, hi] of a box along each axis, clamped to the grid;
   // false when the box misses the grid. u = (x - origin) / cell is compared
@@ -74,6 +80,9 @@ inline FaceGrid build_face_grid(const std::vector<Eigen::AlignedBox3d>& boxes, d
       for (int c = 0; c < cells; ++c) fill[size_t(c) + 1] += fill[size_t(c)];
       g.first = fill;
       g.faces.assign(size_t(fill[size_t(cells)]), 0);
+      g.occupied.assign((size_t(cells) + 63) / 64, 0);
+      for (int c = 0; c < cells; ++c)
+        if (fill[size_t(c) + 1] > fill[size_t(c)]) g.occupied[size_t(c) >> 6] |= uint64_t(1) << (c & 63);
     }
   }
   return g;

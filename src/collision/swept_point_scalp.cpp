@@ -1,5 +1,6 @@
 #include "collision/swept_point_scalp.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -33,6 +34,34 @@ double enter_box(const Eigen::AlignedBox3d& box, const Eigen::Vector3d& p, const
   return t0 <= t1 + 1e-12 * (std::abs(t0) + std::abs(t1)) ? t0 : kNone;
 }
 
+// Per grid entry, its face's plane and the radius of its shell's prism,
+// stored in cell order so a query reads them in sequence and drops most
+// faces without their corners (query() says how).
+struct CellPlane {
+  Eigen::Vector3d n;
+  double c;
+  Eigen::Vector3d centre;  // the corners' mean
+  double radius;           // the farthest corner from the centre
+  double corner_pad;       // 2 / sin(half the sharpest corner): how far past the radius edge slack s reaches, over s
+  int face;
+};
+
+// The crossing point's own rounding (its t from sp / (sp - sq), the
+// segment at least 1e-6 rad off the plane: under 1e-10 m at head scale) and
+// the orientation tests' (relative 1e-16 of the triangle's size), with a
+// wide margin.
+constexpr double kCrossingPad_m = 1e-9;
+
+// Whether x is farther from the foot of cp's centre on its plane than its
+// corners reach, plus pad and what edge slack adds at the sharpest corner:
+// then neither the shell test nor a crossing there accepts the face. The
+// last term covers the subtraction's rounding.
+bool beyond_prism(const CellPlane& cp, const Eigen::Vector3d& x, double pad, double slack) {
+  const Eigen::Vector3d q = x - cp.centre;
+  const double q2 = q.squaredNorm(), h = cp.n.dot(q), r = cp.radius + pad + slack * cp.corner_pad;
+  return q2 - h * h > r * r + 1e-12 * q2;
+}
+
 }  // namespace
 
 struct SweptPointScalpCollider::Impl {
@@ -42,13 +71,6 @@ struct SweptPointScalpCollider::Impl {
   std::vector<Eigen::AlignedBox3d> boxes;   // each face with its shell, a few ulps wider
   BoxTree tree;                             // over the boxes (box_tree)
   FaceGrid grid;                            // of the boxes (face_grid)
-  // Per grid entry, its face's plane, stored in cell order so a query reads
-  // it in sequence and drops most faces on their plane sides alone.
-  struct CellPlane {
-    Eigen::Vector3d n;
-    double c;
-    int face;
-  };
   std::vector<CellPlane> cell_planes;  // parallel to grid.faces
 };
 
@@ -83,7 +105,19 @@ SweptPointScalpCollider::SweptPointScalpCollider(const TriMesh& scalp, const She
     // cell holds a few faces.
     std::nth_element(extents.begin(), extents.begin() + extents.size() / 2, extents.end());
     im.grid = build_face_grid(im.boxes, std::max(0.5 * extents[extents.size() / 2], 1e-9));
-    for (const int f : im.grid.faces) im.cell_planes.push_back({im.planes[size_t(f)].n, im.planes[size_t(f)].c, f});
+    for (const int f : im.grid.faces) {
+      const TrianglePlanes& t = im.planes[size_t(f)];
+      const Eigen::Vector3d centre = (t.v[0] + t.v[1] + t.v[2]) / 3.0;
+      double radius = 0, sharpest = 1;  // sin of half the sharpest corner
+      for (int k = 0; k < 3; ++k) {
+        radius = std::max(radius, (t.v[k] - centre).norm());
+        const Eigen::Vector3d a = t.v[(k + 1) % 3] - t.v[k], b = t.v[(k + 2) % 3] - t.v[k];
+        const double angle = std::atan2(a.cross(b).norm(), a.dot(b));
+        sharpest = std::min(sharpest, std::sin(angle / 2));
+      }
+      const double pad = sharpest > 1e-150 ? 2 / sharpest : std::numeric_limits<double>::infinity();
+      im.cell_planes.push_back({t.n, t.c, centre, radius, pad, f});
+    }
   }
 }
 
@@ -163,25 +197,58 @@ SweptHit SweptPointScalpCollider::query(const Eigen::Vector3d& p0, const Eigen::
   if (im.broad == SweptBroadPhase::box_tree) {
     tree_search(im.tree, im.planes, best);
   } else {
-    // Every face listed in the cells the segment's box covers. A face with
-    // both ends in front of its plane and p1 beyond the shell's front side
-    // can neither be crossed nor hold p1 in its shell (in_triangle_shell's
-    // first test, on the same plane sides): dropped without its corners.
-    const Eigen::Vector3d lo = p0.cwiseMin(p1), hi = p0.cwiseMax(p1);
-    const double front = im.shell.tolerance_m + best.slack;
-    Eigen::Vector3i c0, c1;
-    if (im.grid.cells_of(lo, hi, c0, c1))
+    // Every face listed in the cells the segment's box covers, dropped
+    // without its corners when neither test can accept it, on the same
+    // plane sides. p1 is not in its shell when p1 is off the shell's slab
+    // (in_triangle_shell's first test) or beyond its prism (beyond_prism).
+    // The segment cannot cross it when both ends are strictly on one side
+    // of its plane and not both on it within their edge slack
+    // (segment_triangle_contact's first tests), or when the point where it
+    // meets the plane is beyond the prism (not for a grazing segment).
+    // A long segment (a mass's segment from its parent, when a contact is
+    // checked at rest length) is taken in pieces about a cell long, each
+    // piece's box its cells, as a diagonal segment's box would hold many
+    // cells it never meets. The pieces' boxes cover the segment (each
+    // widened by the breakpoints' rounding), so every face whose box meets
+    // the segment shares a cell with one; cells the piece before covered
+    // are not read again (along a straight segment, a cell two pieces back
+    // is in the piece between).
+    const double front = im.shell.tolerance_m + best.slack, back = -im.shell.thickness_m - best.slack;
+    const double slack0 = edge_slack(p0);
+    const Eigen::Vector3d d = p1 - p0;
+    const int pieces = std::clamp(int(d.cwiseAbs().maxCoeff() * im.grid.inv_cell), 1, 64);
+    Eigen::Vector3i seen0(1, 1, 1), seen1(0, 0, 0);  // the piece before's cells (none)
+    for (int piece = 0; piece < pieces; ++piece) {
+      const Eigen::Vector3d a = piece == 0 ? p0 : Eigen::Vector3d(p0 + d * (double(piece) / pieces));
+      const Eigen::Vector3d b = piece + 1 == pieces ? p1 : Eigen::Vector3d(p0 + d * (double(piece + 1) / pieces));
+      const double pad = pieces > 1 ? 1e-12 * std::max({1.0, a.cwiseAbs().maxCoeff(), b.cwiseAbs().maxCoeff()}) : 0.0;
+      Eigen::Vector3i c0, c1;
+      if (!im.grid.cells_of(a.cwiseMin(b).array() - pad, a.cwiseMax(b).array() + pad, c0, c1)) continue;
       for (int k = c0.z(); k <= c1.z(); ++k)
         for (int j = c0.y(); j <= c1.y(); ++j)
           for (int i = c0.x(); i <= c1.x(); ++i) {
+            const Eigen::Vector3i at(i, j, k);
+            if ((at.array() >= seen0.array()).all() && (at.array() <= seen1.array()).all()) continue;
             const int c = im.grid.cell(i, j, k);
+            if (!im.grid.any(c)) continue;
             for (int e = im.grid.first[size_t(c)]; e < im.grid.first[size_t(c) + 1]; ++e) {
-              const Impl::CellPlane& cp = im.cell_planes[size_t(e)];
+              const CellPlane& cp = im.cell_planes[size_t(e)];
               const double sp = cp.n.dot(p0) - cp.c, sq = cp.n.dot(p1) - cp.c;  // plane_side's arithmetic
-              if (sp > 0 && sq > front) continue;
+              const bool one_side = (sp > 0 && sq > 0) || (sp < 0 && sq < 0);
+              if (!(std::abs(sp) <= slack0 && std::abs(sq) <= best.slack)) {  // not both on the plane
+                if (one_side) {  // no crossing: only p1 in the shell
+                  if (sq > front || sq < back || beyond_prism(cp, p1, 0, best.slack)) continue;
+                } else if (std::abs(sp - sq) > 1e-6 * d.norm()) {  // a crossing, not grazing: where it meets the plane
+                  if (beyond_prism(cp, p0 + (sp / (sp - sq)) * d, kCrossingPad_m, best.slack) &&
+                      (sq > front || sq < back || beyond_prism(cp, p1, 0, best.slack)))
+                    continue;
+                }
+              }
               best.offer(im.planes[size_t(cp.face)], cp.face, sp, sq);
             }
           }
+      seen0 = c0, seen1 = c1;
+    }
   }
   SweptHit out;
   if (best.face >= 0) {

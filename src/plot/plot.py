@@ -9,6 +9,7 @@
                                              stable/unstable map per integrator; error against cost
   plot.py lod PLAN.json OUT.png              LOD plan: image error against cost per camera sample
   plot.py ccd SUMMARY.json OUT.png           CCD benchmark: ns a query against false positives per file
+  plot.py scale SCALE.json OUT.png           ms a frame against strand count: guides drawn, every strand simulated
 """
 import json
 import sys
@@ -304,8 +305,43 @@ def ccd(summary_path, out_path):
     fig.savefig(out_path, dpi=110)
 
 
+def scale(summary_path, out_path):
+    s = json.load(open(summary_path))
+    fig, ax = plt.subplots(figsize=(8, 5.5))
+    colours = {"swept": "#c0392b", "sdf_grid": "#2471a3"}
+    for c in s["colliders"]:
+        colour = colours.get(c["collider"], "#7f8c8d")
+        for key, label, style in [("guides_sweep", "guides (count / 30) + every strand interpolated into buffers",
+                                   dict(marker="o", ls="-")),
+                                  ("every_strand", "every strand simulated", dict(marker="s", ls="--"))]:
+            runs = c[key]
+            counts = [r["render_strands"] or r["strands_simulated"] for r in runs]
+            med = [r["frame"]["median_ms"] for r in runs]
+            ax.plot(counts, med, color=colour, label="%s: %s" % (c["collider"], label), **style)
+            ax.fill_between(counts, med, [r["frame"]["max_ms"] for r in runs], color=colour, alpha=0.12)
+        fh = c["full_head"]
+        ax.plot([fh["render_strands"]], [fh["frame"]["median_ms"]], marker="*", ms=16, color=colour, ls="none",
+                label="%s: full head, %d guides, %d strands drawn" % (c["collider"], fh["strands_simulated"],
+                                                                    fh["render_strands"]))
+    ax.axhline(1000 / 30, color="#555", ls="--", lw=1)
+    ax.text(1000, 1000 / 30 * 1.08, "30 frames/s", color="#555")
+    ax.axhline(200, color="#555", ls=":", lw=1)
+    ax.text(1000, 200 * 1.08, "5 frames/s", color="#555")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    fh = s["colliders"][0]["full_head"]
+    ax.set_xlabel("strands drawn (%d points; %d masses a simulated skeleton)" % (fh["render_points"], fh["masses"]))
+    ax.set_ylabel("ms a frame (median; band up to the max)")
+    ax.set_title("%s, %d threads; memory triad %.1f GB/s" % (s["machine"]["cpu"], s["machine"]["threads"],
+                                                              s["bandwidth"]["triad_gb_per_s"]), fontsize=9)
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=7, loc="upper left")
+    fig.tight_layout()
+    fig.savefig(out_path, dpi=110)
+
+
 def main(argv):
-    commands = {"roots-study": (roots_study, 2), "quality": (quality, 2), "collision": (collision, 3), "ccd": (ccd, 2),
+    commands = {"roots-study": (roots_study, 2), "quality": (quality, 2), "collision": (collision, 3), "ccd": (ccd, 2), "scale": (scale, 2),
                 "stability": (stability, 3), "lod": (lod, 2)}
     if len(argv) < 2 or argv[1] not in commands or len(argv) != 2 + commands[argv[1]][1]:
         print(__doc__, file=sys.stderr)

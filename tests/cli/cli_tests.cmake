@@ -188,6 +188,11 @@ endforeach()
 cli_test(hairsim.run_small 0 "20 strands x 40 masses, 15 frames.*1 renders" 60
          ${HAIRSIM} run --scene ${PKG}/scenes/small.json --out ${PKG}/run_small)
 set_tests_properties(cli.hairsim.run_small PROPERTIES FIXTURES_REQUIRED synthetic_package)
+# Memory bounded by the frame, not the run: peak resident memory of 31 and 601 frames.
+add_test(NAME cli.hairsim.memory_bounded_by_the_frame
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_memory_bound.py $<TARGET_FILE:hairsim>
+                 ${PKG}/synthetic ${PKG}/memory_bound)
+set_tests_properties(cli.hairsim.memory_bounded_by_the_frame PROPERTIES FIXTURES_REQUIRED synthetic_package TIMEOUT 180)
 # Levels of detail: renders of a run at its levels, the plan, guides, the viewer under Xvfb.
 cli_test(hairsim.run_lod 0 "60 strands x 30 masses, 15 frames.*2 renders" 60
          ${HAIRSIM} run --scene ${PKG}/scenes/lod.json --out ${PKG}/run_lod)
@@ -230,6 +235,17 @@ set_tests_properties(cli.preprocess.table1_scalp PROPERTIES FIXTURES_SETUP table
 cli_test(hairsim.bench_table1_quick 0 "100 clusters SC\\+HC fast.*wrote" 120
          ${HAIRSIM} bench table1 --package ${PKG}/table1 --out ${PKG}/table1_bench --frames 2 --paper-frames 1)
 set_tests_properties(cli.hairsim.bench_table1_quick PROPERTIES FIXTURES_REQUIRED table1_package)
+cli_test(hairsim.bench_bullet_quick 0 "bullet, 2 substeps x 10 iterations.*bullet, 1 substeps.*wrote .*bullet.md" 120
+         ${HAIRSIM} bench bullet --package ${PKG}/table1 --out ${PKG}/bullet --frames 2 --bullet-substeps 2 --ladder 1)
+set_tests_properties(cli.hairsim.bench_bullet_quick PROPERTIES FIXTURES_REQUIRED table1_package)
+cli_test(hairsim.bench_scale_quick 0 "swept: full head: 50 x 8 simulated, 2000 x 8 drawn.*sdf_grid: every strand: 500 x 8 simulated.*wrote .*scale.png" 120
+         ${HAIRSIM} bench scale --package ${PKG}/synthetic --out ${PKG}/scale --guides 50 --masses 8 --render-strands 2000
+         --render-points 8 --counts 300 --counts 500 --frames 3 --every-strand-frames 2)
+set_tests_properties(cli.hairsim.bench_scale_quick PROPERTIES FIXTURES_REQUIRED synthetic_package)
+cli_test(hairsim.bench_scale_too_few_roots 2 "fewer than the 10000000 strands asked \\(preprocess with --roots 10000000\\)" 30
+         ${HAIRSIM} bench scale --package ${PKG}/synthetic --out ${PKG}/scale_bad --render-strands 10000000)
+set_tests_properties(cli.hairsim.bench_scale_too_few_roots PROPERTIES FIXTURES_REQUIRED synthetic_package
+                     ENVIRONMENT "EXPECT_ABSENT=${PKG}/scale_bad")
 cli_test(hairsim.bench_stability_quick 0 "wrote" 120
          ${HAIRSIM} bench stability --quick --out ${PKG}/stability)
 

@@ -133,3 +133,37 @@ TEST(GuideInterpolation, HundredThousandStrandsFromFiveThousandGuidesAreDrawn) {
               points, tie_ms, ms[0], ms[1], lines_ms, render_ms, 100.0 * double(hair) / double(img.pixels.size() / 4));
   EXPECT_GT(hair, img.pixels.size() / 4 / 20) << "the strands must show";
 }
+
+// Straight into a vertex buffer: the same floats as interpolating and then
+// writing the lines, for render strands of fewer, as many and more points
+// than the guides have masses, on 1 and 2 threads; written in place (the
+// buffer's pointer and the floats past its end untouched), frame after
+// frame; the indices made once by write_strand_lines stay.
+TEST(GuideInterpolation, LinesStraightIntoTheBufferAreTheLinesOfTheStrands) {
+  const std::vector<Vector3f> guide_roots = roots_on_cap(300, 6), render_roots = roots_on_cap(3000, 7);
+  const int guide_masses = 24;
+  const std::vector<Vector3f> guides = hang(guide_roots, guide_masses);
+  Eigen::Isometry3f pose = Eigen::Isometry3f::Identity();
+  pose.rotate(Eigen::AngleAxisf(0.4f, Vector3f(1, 2, 3).normalized())).pretranslate(Vector3f(0.01f, -0.02f, 0.3f));
+  for (const int points : {7, 24, 50}) {
+    const GuideTies t = tie_to_guides(guide_roots, guide_masses, render_roots, points);
+    std::vector<Vector3f> x;
+    interpolate_strands(t, guides, pose, x);
+    GlPrimitive expected;
+    write_strand_lines(x, points, expected);
+    const std::vector<uint32_t> indices = expected.indices;
+    write_strand_lines(x, points, expected);  // again: the same indices, not rebuilt wrong
+    ASSERT_EQ(expected.indices, indices);
+    ASSERT_EQ(indices.size(), 2 * (x.size() - t.strands()));
+    const size_t floats = t.strands() * size_t(points) * 6;
+    std::vector<float> buffer(floats + 64, -7.f);  // 64 guard floats past the end
+    const float* const place = buffer.data();
+    for (const int threads : {1, 2}) {
+      std::fill(buffer.begin(), buffer.begin() + std::ptrdiff_t(floats), 0.f);
+      interpolate_strand_lines(t, guides, pose, buffer.data(), threads);
+      ASSERT_EQ(buffer.data(), place);
+      for (size_t i = 0; i < floats; ++i) ASSERT_EQ(buffer[i], expected.vertices[i]) << points << " points, float " << i;
+      for (size_t i = floats; i < buffer.size(); ++i) ASSERT_EQ(buffer[i], -7.f) << "written past the end";
+    }
+  }
+}

@@ -6,7 +6,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <numeric>
+#include <random>
 
 #include "sim/physics/forces.h"
 #include "strands.h"
@@ -223,4 +226,43 @@ TEST(Integrators, FollowTheLeaderKeepsRestLengthAgainstTheScalp) {
   EXPECT_GE(kept_lowest, 0.0);
   EXPECT_GT(pushed, 0.05) << "the old response shortened this segment: without it the test shows nothing";
   EXPECT_GE(pushed_lowest, 0.0);
+}
+
+// Follow-the-leader steps its strands in the order of strands_by_root (a
+// permutation, neighbours on the head next to each other); the strands are
+// independent within the step, so any order gives the same bits.
+TEST(Integrators, FtlStrandOrderIsByRootAndChangesNothing) {
+  HairState s = test::hanging_strands(400, 20);
+  std::mt19937 rng(3);  // roots moved to random places on a 20 cm square: stored in no order
+  std::uniform_real_distribution<double> u(-0.1, 0.1);
+  const size_t n = size_t(s.masses_per_strand);
+  for (size_t k = 0; k < s.root_head.size(); ++k) {
+    const Eigen::Vector3d shift = Eigen::Vector3d(u(rng), 0.1, u(rng)) - s.root_head[k];
+    s.root_head[k] += shift;
+    for (size_t i = 0; i < n; ++i) s.x[k * n + i] += shift;
+  }
+  const std::vector<int> order = strands_by_root(s);
+  std::vector<int> sorted = order;
+  std::sort(sorted.begin(), sorted.end());
+  for (int k = 0; k < int(sorted.size()); ++k) ASSERT_EQ(sorted[size_t(k)], k);
+  const auto mean_step = [&](const std::vector<int>& o) {
+    double sum = 0;
+    for (size_t k = 1; k < o.size(); ++k) sum += (s.root_head[size_t(o[k])] - s.root_head[size_t(o[k - 1])]).norm();
+    return sum / double(o.size() - 1);
+  };
+  std::vector<int> stored(order.size());
+  std::iota(stored.begin(), stored.end(), 0);
+  EXPECT_LT(mean_step(order), 0.5 * mean_step(stored)) << "neighbours next to each other";
+
+  HairPhysics p;
+  StepInputs in;
+  in.physics = &p, in.dt = 1.0 / 60;
+  in.pose1.rotate(Eigen::AngleAxisd(0.05, Eigen::Vector3d::UnitY()));
+  HairState a = s, b = s;
+  StepScratch by_root, as_stored;
+  as_stored.strand_order = stored;  // the right size: kept
+  for (int i = 0; i < 20; ++i) step(Integrator::ftl, a, in, by_root), step(Integrator::ftl, b, in, as_stored);
+  EXPECT_EQ(by_root.strand_order, order);
+  EXPECT_EQ(a.x, b.x);
+  EXPECT_EQ(a.v, b.v);
 }

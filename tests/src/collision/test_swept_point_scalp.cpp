@@ -393,6 +393,49 @@ TEST(SweptPointScalp, FaceGridAndBoxTreeGiveTheSameAnswer) {
   EXPECT_LT(hits, queries);
 }
 
+// A long segment is taken in pieces about a grid cell long, and a face is
+// dropped on its prism's radius before its corners are read: neither may
+// change an answer. Segments 5 mm to 5 cm long, as a strand's segment from
+// its parent on the scalp or a fast mass: lying 0-1 mm over the surface,
+// crossing it at every angle, grazing it; the box tree (none of this) is
+// the referee.
+TEST(SweptPointScalp, LongSegmentsInPiecesGiveTheBoxTreesAnswer) {
+  const TriMesh& scalp = test::remeshed_synthetic_scalp();
+  const ShellParams shell;
+  const SweptPointScalpCollider grid(scalp, shell, SweptBroadPhase::face_grid);
+  const SweptPointScalpCollider tree(scalp, shell, SweptBroadPhase::box_tree);
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int> face(0, static_cast<int>(scalp.faces.size()) - 1);
+  std::uniform_real_distribution<double> u(0, 1), length(0.005, 0.05), height(0, 0.001), steep(-1, 1);
+  long long hits = 0, crossings = 0;
+  const int queries = 20000;
+  for (int i = 0; i < queries; ++i) {
+    const Tri t = tri(scalp, face(rng));
+    double x = u(rng), y = u(rng);
+    if (x + y > 1) x = 1 - x, y = 1 - y;
+    const Eigen::Vector3d n = normal_of(t), along = (t.b - t.a).normalized();
+    const Eigen::Vector3d a = t.a + x * (t.b - t.a) + y * (t.c - t.a) + height(rng) * n;
+    const double angle = 6.2832 * u(rng);
+    // A quarter lying along the surface (tilt under 0.05), the rest at any angle.
+    const double tilt = i % 4 == 0 ? 0.05 * steep(rng) : steep(rng) * 3;
+    const Eigen::Vector3d dir = (std::cos(angle) * along + std::sin(angle) * n.cross(along) + tilt * n).normalized();
+    const double l = length(rng);
+    const Eigen::Vector3d b = a + l * dir;
+    for (const auto& [p, q] : {std::pair{a, b}, std::pair{b, a}}) {
+      const SweptHit g = grid.query(p, q), r = tree.query(p, q);
+      hits += g.hit, crossings += g.hit && g.t < 1;
+      ASSERT_EQ(g.hit, r.hit) << p.transpose() << " -> " << q.transpose() << " grid face " << g.face << " tree face " << r.face;
+      ASSERT_EQ(g.face, r.face);
+      ASSERT_EQ(g.t, r.t);
+      ASSERT_EQ(g.point, r.point);
+    }
+  }
+  std::printf("long segments: %d queries, %lld hits (%lld crossings), face grid and box tree identical\n", 2 * queries,
+              hits, crossings);
+  EXPECT_GT(crossings, queries / 4);
+  EXPECT_LT(hits, 2 * queries);
+}
+
 TEST(SweptPointScalp, ContinuousNeverTunnelsWhereTheDiscreteTestDoes) {
   // Masses 1 cm above random scalp points move along the inward normal for
   // one step of dt = 1/60 s. A path longer than 1 cm crosses the scalp; it
