@@ -20,6 +20,7 @@ nlohmann::json to_json(const ScaleRun& r) {
           {"render_points", r.render_points}, {"frames", r.frames}, {"grow_and_settle_s", r.grow_and_settle_s},
           {"ties_ms_once", r.ties_ms}, {"simulate", to_json(r.simulate)}, {"interpolate", to_json(r.interpolate)},
           {"frame", to_json(r.total)}, {"scalp_contacts_per_frame", r.scalp_contacts_per_frame},
+          {"beneath_at_end", r.beneath_at_end}, {"max_stretch_at_end", r.max_stretch_at_end},
           {"frames_on_all_threads", r.frames_on_all_threads}, {"vertex_buffer_bytes", r.vertex_buffer_bytes},
           {"counted_traffic_bytes", r.counted_traffic_bytes}};
 }
@@ -53,6 +54,7 @@ std::string markdown(const ScaleResult& s) {
       out << line;
     };
     row("full head", c.full_head);
+    row("full head, one thread", c.full_head_1_thread);
     if (c.full_head_contended.frames > 0) row("full head, a core kept busy", c.full_head_contended);
     for (const auto& r : c.guides_sweep) row("guides", r);
     for (const auto& r : c.every_strand) row("every strand", r);
@@ -118,6 +120,7 @@ void add_bench_scale_command(CLI::App& bench) {
       for (const auto& r : c.every_strand) every.push_back(to_json(r));
       nlohmann::json cj = {{"collider", std::string(scalp_collision_name(c.collider))}, {"full_head", to_json(c.full_head)},
                            {"guides_sweep", guides}, {"every_strand", every}};
+      cj["full_head_1_thread"] = to_json(c.full_head_1_thread);
       if (c.full_head_contended.frames > 0) cj["full_head_contended"] = to_json(c.full_head_contended);
       colliders.push_back(cj);
     }

@@ -135,6 +135,10 @@ ScaleResult run_scale(const Package& package, const std::string& dir, const Scal
              " strands drawn");
     runs.full_head = run_one(package, dir, p, c, p.guides, p.render_strands, p.frames);
     say((name + ": full head").c_str(), runs.full_head);
+    ScaleParams one = p;
+    one.threads = 1;
+    runs.full_head_1_thread = run_one(package, dir, one, c, p.guides, p.render_strands, p.frames);
+    say((name + ": full head on one thread").c_str(), runs.full_head_1_thread);
     if (p.contend > 0) {
       const BusyProcesses busy(p.contend);
       runs.full_head_contended = run_one(package, dir, p, c, p.guides, p.render_strands, p.frames);

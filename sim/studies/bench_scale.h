@@ -20,8 +20,10 @@
 //                 interpolate_strand_lines), double buffered: frame f writes
 //                 buffer f % 2 in place while a renderer would draw the other
 //   every strand  as many skeletons simulated as strands drawn
-// The full head is guides at the counts; the sweep runs both ways
-// at each strand count, the guides then count / strands_per_guide.
+// The full head is guides at the counts, also on one thread (the
+// baseline of the threads) and beside `contend` busy processes; the sweep
+// runs both ways at each strand count, the guides then count /
+// strands_per_guide.
 #include <functional>
 #include <string>
 #include <vector>
@@ -66,7 +68,7 @@ struct ScaleRun {
 
 struct ScaleColliderRuns {
   ScalpCollision collider = ScalpCollision::swept;
-  ScaleRun full_head, full_head_contended;  // contended: frames 0 unless ScaleParams::contend
+  ScaleRun full_head, full_head_1_thread, full_head_contended;  // the last frames 0 unless ScaleParams::contend
   std::vector<ScaleRun> guides_sweep, every_strand;
 };
 

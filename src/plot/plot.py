@@ -311,13 +311,16 @@ def scale(summary_path, out_path):
     colours = {"swept": "#c0392b", "sdf_grid": "#2471a3"}
     for c in s["colliders"]:
         colour = colours.get(c["collider"], "#7f8c8d")
+        last = c["every_strand"][-1]
+        name = "%s (%.1f %% of masses beneath the scalp at the end)" % (
+            c["collider"], 100.0 * last["beneath_at_end"] / (last["strands_simulated"] * last["masses"]))
         for key, label, style in [("guides_sweep", "guides (count / 30) + every strand interpolated into buffers",
                                    dict(marker="o", ls="-")),
                                   ("every_strand", "every strand simulated", dict(marker="s", ls="--"))]:
             runs = c[key]
             counts = [r["render_strands"] or r["strands_simulated"] for r in runs]
             med = [r["frame"]["median_ms"] for r in runs]
-            ax.plot(counts, med, color=colour, label="%s: %s" % (c["collider"], label), **style)
+            ax.plot(counts, med, color=colour, label="%s: %s" % (name, label), **style)
             ax.fill_between(counts, med, [r["frame"]["max_ms"] for r in runs], color=colour, alpha=0.12)
         fh = c["full_head"]
         ax.plot([fh["render_strands"]], [fh["frame"]["median_ms"]], marker="*", ms=16, color=colour, ls="none",
