@@ -68,6 +68,12 @@ void add_bench_bullet_command(CLI::App& bench) {
       ->check(CLI::Range(1, 10000))->capture_default_str();
   cmd->add_option("--bullet-iterations", o->params.bullet_iterations, "Bullet's position iterations a substep")
       ->check(CLI::Range(1, 1000))->capture_default_str();
+  cmd->add_option("--prism-depth", o->params.prism_depth_m, "Depth of Bullet's convex prism under each collider triangle, m")
+      ->check(CLI::Range(1e-5, 1.0))->capture_default_str();
+  cmd->add_option("--voxel", o->params.voxel_m, "Voxel of Bullet's sparse signed distance field, m")
+      ->check(CLI::Range(1e-5, 1.0))->capture_default_str();
+  cmd->add_option("--margin", o->params.margin_m, "Collision margin of Bullet's ropes and prisms, m")
+      ->check(CLI::Range(0.0, 0.1))->capture_default_str();
   cmd->add_option("--ladder", o->params.substep_ladder, "Substep counts of the stability ladder")
       ->check(CLI::Range(1, 10000))->capture_default_str();
   cmd->callback([o] {

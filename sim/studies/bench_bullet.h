@@ -31,7 +31,7 @@ struct BulletParams {
   int frames = 30;
   int ours_substeps = 1;
   int bullet_substeps = 64, bullet_iterations = 10;
-  double prism_depth_m = 0.01, margin_m = 0.0005, voxel_m = 0.002;
+  double prism_depth_m = 0.03, margin_m = 0.0005, voxel_m = 0.002;
   std::vector<int> substep_ladder = {1, 4, 16, 64};
   int threads = 0;  // ours (Bullet's soft bodies step on one)
 };

@@ -216,7 +216,8 @@ SweptHit SweptPointScalpCollider::query(const Eigen::Vector3d& p0, const Eigen::
     const double front = im.shell.tolerance_m + best.slack, back = -im.shell.thickness_m - best.slack;
     const double slack0 = edge_slack(p0);
     const Eigen::Vector3d d = p1 - p0;
-    const int pieces = std::clamp(int(d.cwiseAbs().maxCoeff() * im.grid.inv_cell), 1, 64);
+    const double cells_long = d.cwiseAbs().maxCoeff() * im.grid.inv_cell;  // NaN and inf: 64 pieces, none on the grid
+    const int pieces = cells_long < 64 ? std::max(1, int(cells_long)) : 64;
     Eigen::Vector3i seen0(1, 1, 1), seen1(0, 0, 0);  // the piece before's cells (none)
     for (int piece = 0; piece < pieces; ++piece) {
       const Eigen::Vector3d a = piece == 0 ? p0 : Eigen::Vector3d(p0 + d * (double(piece) / pieces));
