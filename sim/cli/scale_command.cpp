@@ -78,10 +78,12 @@ void add_bench_scale_command(CLI::App& bench) {
   auto o = std::make_shared<Options>();
   CLI::App* cmd = bench.add_subcommand(
       "scale",
-      "A full head on this CPU: --guides skeletons simulated (follow-the-leader, swept scalp collision, the head\n"
+      "A full head on this CPU: --guides skeletons simulated (follow-the-leader, scalp collision, the head\n"
       "turning) and --render-strands interpolated from them into GL-ready vertex buffers written in place, per\n"
-      "frame; then, for each --counts, that many strands drawn from count / 30 guides and that many strands all\n"
-      "simulated; and the machine's memory bandwidth (STREAM copy and triad) in the same run. The package needs\n"
+      "frame, on every core, on one, and beside --contend busy processes; then, for each --counts, that many\n"
+      "strands drawn from count / 30 guides and that many strands all simulated; all of it for each of\n"
+      "--colliders, with the masses beneath the scalp at the end; and the machine's memory bandwidth (STREAM\n"
+      "copy and triad) in the same run. The package needs\n"
       "as many roots as the largest count (scalp_tools preprocess --roots 150000). Writes DIR/scale.json,\n"
       "scale.md and scale.png (ms a frame against strand count).");
   cmd->add_option("--package", o->package, "A scalp_tools preprocess output folder")->required();
