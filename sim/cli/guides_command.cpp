@@ -4,13 +4,10 @@
 #include <cstdio>
 #include <memory>
 #include <nlohmann/json.hpp>
-#include <numeric>
-#include <random>
 
 #include "core/stopwatch.h"
 #include "core/error.h"
 #include "core/machine.h"
-#include "core/seeded_rng.h"
 #include "io/atomic_write.h"
 #include "render/offscreen_gl.h"
 #include "render/render_scene.h"
@@ -43,14 +40,8 @@ void run_guides(const GuidesOptions& o) {
                 std::to_string(o.render_strands) + ")");
   std::fprintf(stderr, "hairsim guides: growing and settling %d guides x %d masses\n", o.guides, scene.hair.masses);
   SceneSim sim(scene, package, motion);
-  // Render roots: a seeded choice of the package's roots (all of them when as many are asked).
-  std::vector<int> order(roots.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::mt19937 rng = seeded_rng(scene.hair.seed + 1);
-  std::shuffle(order.begin(), order.end(), rng);
-  order.resize(size_t(o.render_strands));
-  std::vector<Eigen::Vector3f> render_roots, guide_roots;
-  for (int r : order) render_roots.push_back(roots.position[size_t(r)].cast<float>());
+  const std::vector<Eigen::Vector3f> render_roots = seeded_render_roots(roots.position, o.render_strands, scene.hair.seed + 1);
+  std::vector<Eigen::Vector3f> guide_roots;
   for (const auto& g : sim.state().root_head) guide_roots.push_back(g.cast<float>());
 
   auto t0 = Clock::now();

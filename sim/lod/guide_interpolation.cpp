@@ -3,12 +3,26 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
+#include <random>
 #include <unordered_map>
 
 #include "core/parallel_for.h"
+#include "core/seeded_rng.h"
 #include "sim/lod/hair_geometry.h"
 
 namespace hairlod {
+
+std::vector<Eigen::Vector3f> seeded_render_roots(const std::vector<Eigen::Vector3d>& roots, int count, uint64_t seed) {
+  std::vector<int> order(roots.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::mt19937 rng = seeded_rng(seed);
+  std::shuffle(order.begin(), order.end(), rng);
+  order.resize(std::min(order.size(), size_t(std::max(count, 0))));
+  std::vector<Eigen::Vector3f> out;
+  for (const int r : order) out.push_back(roots[size_t(r)].cast<float>());
+  return out;
+}
 
 GuideTies tie_to_guides(const std::vector<Eigen::Vector3f>& guide_roots, int guide_masses,
                         const std::vector<Eigen::Vector3f>& render_roots, int render_points) {

@@ -12,6 +12,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <array>
+#include <cstdint>
 #include <vector>
 
 namespace hairlod {
@@ -23,6 +24,10 @@ struct GuideTies {
   std::vector<std::array<float, 3>> weight;  // their weights, summing to 1
   size_t strands() const { return root.size(); }
 };
+
+// The render strands' roots: the first `count` of a seeded shuffle of
+// `roots` (all of them when as many are asked), head frame, as floats.
+std::vector<Eigen::Vector3f> seeded_render_roots(const std::vector<Eigen::Vector3d>& roots, int count, uint64_t seed);
 
 // guide_roots and render_roots in the head frame. Nearest guides by a
 // uniform grid; with fewer than three guides the nearest repeat.

@@ -48,11 +48,12 @@ void strand_line_indices(size_t strands, int n, std::vector<uint32_t>& indices) 
 }
 
 void write_strand_lines(const std::vector<Eigen::Vector3f>& x, int n, GlPrimitive& p) {
+  const bool was_strands = p.mode == GlMode::lines && p.name == "strands";  // else its indices are another's
   set_layout(p, "strands", GlMode::lines, {{"POSITION", 3}, {"NORMAL", 3}});
   const size_t strands = x.size() / size_t(n);
   p.vertices.resize(x.size() * 6);
   // The counts fix the indices: x.size() points in 2 (x.size() - strands) indices.
-  if (p.indices.size() != 2 * (x.size() - strands)) strand_line_indices(strands, n, p.indices);
+  if (!was_strands || p.indices.size() != 2 * (x.size() - strands)) strand_line_indices(strands, n, p.indices);
   for (size_t s = 0; s < strands; ++s) write_strand_line_vertices(&x[s * size_t(n)], n, &p.vertices[6 * s * size_t(n)]);
   // The hair textures' colour, so a segment keeps its colour when its level changes.
   const HairTextureParams hair;

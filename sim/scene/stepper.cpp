@@ -1,7 +1,6 @@
 #include "sim/scene/stepper.h"
 
-#include <chrono>
-
+#include "core/stopwatch.h"
 #include "sim/physics/contact_passes.h"
 #include "sim/physics/hair_crossings.h"
 
@@ -40,7 +39,7 @@ FrameStats Stepper::substep(HairState& s) {
 FrameStats Stepper::frame(HairState& s) {
   const int threads = setup_.in.threads;
   setup_.in.threads = last_threads_ = choice_.next();
-  const auto start = std::chrono::steady_clock::now();
+  const auto start = SteadyClock::now();
   FrameStats out;
   if (setup_.hair_once_per_frame) {
     setup_.in.pose0 = setup_.in.pose1 = pose_(t_s());
@@ -53,7 +52,7 @@ FrameStats Stepper::frame(HairState& s) {
     out.hair_crossings_left += sub.hair_crossings_left;
   }
   out.last_hair_pairs = last_pairs_;
-  choice_.record(1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  choice_.record(ms_since(start));
   setup_.in.threads = threads;
   return out;
 }

@@ -14,11 +14,14 @@
 #include "sim/scene/grow_skeletons.h"
 #include "sim/scene/head_motion.h"
 #include "sim/scene/scene_sim.h"
+#include "sim/studies/bench_table1.h"
+#include "sim/studies/frame_times.h"
 
 namespace hairlod {
 namespace {
 
 using Clock = SteadyClock;
+constexpr double kFrame_s = 1.0 / 30;  // Table 1's frame
 
 Scene peer_scene(const std::string& dir, const BulletParams& p, int substeps) {
   Scene s;
@@ -26,8 +29,8 @@ Scene peer_scene(const std::string& dir, const BulletParams& p, int substeps) {
   s.hair.strands = p.strands, s.hair.masses = p.masses, s.hair.length_m = p.length_m;
   s.hair.strand_mass_kg = p.strand_mass_kg;
   s.physics.stiffness_n_per_m = p.stiffness_n_per_m, s.physics.coulomb_mu = p.coulomb_mu;
-  s.motion.preset = MotionPreset::shake, s.motion.amplitude_deg = 20, s.motion.frequency_hz = 1;  // Table 1's
-  s.time.frame_s = 1.0 / 30, s.time.substeps = substeps, s.time.duration_s = p.frames / 30.0;
+  s.motion = table1_motion();
+  s.time.frame_s = kFrame_s, s.time.substeps = substeps, s.time.duration_s = p.frames * kFrame_s;
   s.integrator = Integrator::ftl;
   s.contact = ContactModel::projection;
   s.collision.scalp = ScalpCollision::swept, s.collision.surface = CollisionSurface::scalp;  // Table 1's
@@ -48,18 +51,19 @@ bool judge(PeerRun& r, const HairState& s, const AccuracyProbe& probe, const Eig
   return true;
 }
 
-void finish_times(PeerRun& r, std::vector<double>& ms) {
-  if (ms.empty()) return;
-  r.max_frame_ms = *std::max_element(ms.begin(), ms.end());
-  std::nth_element(ms.begin(), ms.begin() + std::ptrdiff_t(ms.size() / 2), ms.end());
-  r.ms_per_frame = ms[ms.size() / 2];
+void finish_times(PeerRun& r, const std::vector<double>& ms) {
+  const FrameTimes t = frame_times(ms);
+  r.ms_per_frame = t.median_ms, r.max_frame_ms = t.max_ms;
 }
 
+// Ours at `substeps`; start (if given) receives the grown and settled hair
+// before the first frame (the same at any substep count: the settle has its own step).
 PeerRun run_ours(const Package& package, const std::string& dir, const BulletParams& p, int substeps,
-                 const AccuracyProbe& probe) {
+                 const AccuracyProbe& probe, HairState* start = nullptr) {
   const Scene scene = peer_scene(dir, p, substeps);
   const auto motion = [&](double t) { return world_from_head(scene.motion, t); };
   SceneSim sim(scene, package, motion);
+  if (start) *start = sim.state();
   PeerRun r{"ours", substeps, 0, 0};
   r.stable = true;
   std::vector<double> ms;
@@ -178,23 +182,22 @@ class BulletScene {
 
 PeerRun run_bullet(const Package& package, const HairState& start, const BulletParams& p, int substeps,
                    const AccuracyProbe& probe) {
-  MotionSpec motion;
-  motion.preset = MotionPreset::shake, motion.amplitude_deg = 20, motion.frequency_hz = 1;
+  const MotionSpec motion = table1_motion();
   BulletScene scene(package.scalp, start, p, p.bullet_iterations, world_from_head(motion, 0));
   HairState mirror = start;
   HairPhysics physics;
   physics.stiffness_n_per_m = p.stiffness_n_per_m;
   PeerRun r{"bullet", substeps, p.bullet_iterations, 0};
   r.stable = true;
-  const double frame_s = 1.0 / 30, dt = frame_s / substeps;
+  const double dt = kFrame_s / substeps;
   std::vector<double> ms;
   for (int f = 0; f < p.frames && r.stable; ++f) {
     const auto t0 = Clock::now();
-    for (int k = 0; k < substeps; ++k) scene.step(world_from_head(motion, f * frame_s + (k + 1) * dt), dt);
+    for (int k = 0; k < substeps; ++k) scene.step(world_from_head(motion, f * kFrame_s + (k + 1) * dt), dt);
     ms.push_back(ms_since(t0));
     ++r.frames;
     scene.positions(mirror);
-    judge(r, mirror, probe, world_from_head(motion, (f + 1) * frame_s), physics);
+    judge(r, mirror, probe, world_from_head(motion, (f + 1) * kFrame_s), physics);
   }
   finish_times(r, ms);
   return r;
@@ -203,7 +206,7 @@ PeerRun run_bullet(const Package& package, const HairState& start, const BulletP
 double largest_stable_dt(const std::vector<PeerRun>& ladder) {
   double best = 0;
   for (const auto& r : ladder)
-    if (r.stable) best = std::max(best, 1.0 / 30 / r.substeps);
+    if (r.stable) best = std::max(best, kFrame_s / r.substeps);
   return best;
 }
 
@@ -215,10 +218,7 @@ BulletResult run_bullet_peer(const Package& package, const std::string& dir, con
   out.collider_triangles = int(package.scalp.faces.size());
   out.bullet_version = btGetVersion();
   const AccuracyProbe probe(package.scalp, drape_centre(package.scalp), 0.0);
-  // The start both get: ours grown and settled (the same at any substep count).
-  const Scene scene = peer_scene(dir, p, p.ours_substeps);
-  const SceneSim settled(scene, package, [&](double t) { return world_from_head(scene.motion, t); });
-  const HairState start = settled.state();
+  HairState start;  // the start both get: ours grown and settled
   const auto say = [&](const PeerRun& r) {
     char line[256];
     std::snprintf(line, sizeof line,
@@ -227,7 +227,7 @@ BulletResult run_bullet_peer(const Package& package, const std::string& dir, con
                   r.ms_per_frame, r.max_frame_ms, r.frames, r.most_beneath, r.max_stretch, r.stable ? "stable" : "unstable");
     progress(line);
   };
-  out.ours = run_ours(package, dir, p, p.ours_substeps, probe);
+  out.ours = run_ours(package, dir, p, p.ours_substeps, probe, &start);
   say(out.ours);
   out.bullet = run_bullet(package, start, p, p.bullet_substeps, probe);
   say(out.bullet);

@@ -3,7 +3,7 @@
 // libbullet 3.24, single precision) on Table 1's scene, beside ours in one
 // run. 100 strands x 80 masses on the package's roots, grown and settled by
 // ours (sim/scene/scene_sim.h) and handed to both as the same start; then
-// `frames` of Table 1's gentle shake (20 deg at 1 Hz), the package's scalp
+// `frames` of Table 1's gentle shake (table1_motion()), the package's scalp
 // mesh the collider of both (Table 1's, the paper's):
 //   ours    follow-the-leader, the swept test with the projection response
 //   bullet  one btSoftBody rope a strand (links at the rest length, the root

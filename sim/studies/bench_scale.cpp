@@ -3,13 +3,10 @@
 #include <algorithm>
 #include <array>
 #include <memory>
-#include <numeric>
-#include <random>
 
 #include "core/busy_processes.h"
 #include "core/error.h"
 #include "core/machine.h"
-#include "core/seeded_rng.h"
 #include "core/stopwatch.h"
 #include "sim/lod/guide_interpolation.h"
 #include "sim/physics/accuracy.h"
@@ -36,15 +33,6 @@ Scene scale_scene(const std::string& package_dir, const ScaleParams& p, ScalpCol
   return s;
 }
 
-FrameTimes times_of(std::vector<double> ms) {
-  FrameTimes t;
-  if (ms.empty()) return t;
-  t.max_ms = *std::max_element(ms.begin(), ms.end());
-  std::nth_element(ms.begin(), ms.begin() + std::ptrdiff_t(ms.size() / 2), ms.end());
-  t.median_ms = ms[ms.size() / 2];
-  return t;
-}
-
 // `strands` skeletons simulated over `frames`; with render_strands > 0, that
 // many strands interpolated from them every frame into two vertex buffers in turn.
 ScaleRun run_one(const Package& package, const std::string& dir, const ScaleParams& p, ScalpCollision collider,
@@ -62,12 +50,9 @@ ScaleRun run_one(const Package& package, const std::string& dir, const ScalePara
   GuideTies ties;
   std::array<std::vector<float>, 2> buffers;
   if (render_strands > 0) {
-    std::vector<int> order(package.roots.size());  // render roots: a seeded choice of the package's
-    std::iota(order.begin(), order.end(), 0);
-    std::mt19937 rng = seeded_rng(scene.hair.seed + 1);
-    std::shuffle(order.begin(), order.end(), rng);
-    std::vector<Eigen::Vector3f> render_roots, guide_roots;
-    for (int i = 0; i < render_strands; ++i) render_roots.push_back(package.roots.position[size_t(order[size_t(i)])].cast<float>());
+    const std::vector<Eigen::Vector3f> render_roots =
+        seeded_render_roots(package.roots.position, render_strands, scene.hair.seed + 1);  // as hairsim guides
+    std::vector<Eigen::Vector3f> guide_roots;
     for (const auto& g : sim.state().root_head) guide_roots.push_back(g.cast<float>());
     t0 = Clock::now();
     ties = tie_to_guides(guide_roots, masses, render_roots, render_points);
@@ -92,7 +77,7 @@ ScaleRun run_one(const Package& package, const std::string& dir, const ScalePara
     }
     total_ms.push_back(ms_since(t0));
   }
-  r.simulate = times_of(sim_ms), r.interpolate = times_of(interp_ms), r.total = times_of(total_ms);
+  r.simulate = frame_times(sim_ms), r.interpolate = frame_times(interp_ms), r.total = frame_times(total_ms);
   const AccuracyProbe probe(package.scalp, drape_centre(package.scalp), 0.0);
   const FrameAccuracy end = probe.measure(sim.state(), motion(sim.t_s()), scene.physics, scene_threads(scene));
   r.beneath_at_end = end.beneath, r.max_stretch_at_end = end.max_stretch;

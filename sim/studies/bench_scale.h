@@ -31,6 +31,7 @@
 #include "core/memory_bandwidth.h"
 #include "gl/read_package.h"
 #include "sim/scene/scene.h"
+#include "sim/studies/frame_times.h"
 
 namespace hairlod {
 
@@ -44,10 +45,6 @@ struct ScaleParams {
   int threads = 0;               // 0: every core
   int contend = 0;               // > 0: the full head timed again beside this many busy processes
   std::vector<ScalpCollision> colliders = {ScalpCollision::swept, ScalpCollision::sdf_grid};
-};
-
-struct FrameTimes {
-  double median_ms = 0, max_ms = 0;
 };
 
 struct ScaleRun {

@@ -1,12 +1,13 @@
 #include "sim/studies/bench_table1.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 
 #include "core/busy_processes.h"
 #include "core/error.h"
 #include "core/machine.h"
+#include "core/stopwatch.h"
+#include "sim/studies/frame_times.h"
 
 #include "sim/physics/scalp_contact.h"
 #include "sim/scene/head_motion.h"
@@ -27,12 +28,6 @@ PaperFigure paper_figure(int row, int column) {
                                       {{0.05, false}, {0.05, false}, {-1, false}, {0.05, false}},
                                       {{0.09, false}, {0.44, false}, {0.94, false}, {3.0, true}}};
   return t[row][column];
-}
-
-MotionSpec gentle_shake() {
-  MotionSpec m;
-  m.preset = MotionPreset::shake, m.amplitude_deg = 20, m.frequency_hz = 1;
-  return m;
 }
 
 int paper_substeps(const Table1Params& prm, const HairState& s) {
@@ -65,7 +60,7 @@ Table1Row run_row(const Package& pkg, const Table1Params& prm, int workload, int
   setup.hair_tolerance_m = prm.hair_tolerance_m;
   setup.hair_once_per_frame = paper;
   setup.hair_continuous = continuous;
-  const MotionSpec motion = gentle_shake();
+  const MotionSpec motion = table1_motion();
   const PoseAt pose = [motion](double t) { return world_from_head(motion, t); };
   Table1Row row{workloads[workload], kinds[collisions], paper ? "paper" : continuous ? "fast_continuous" : "fast"};
   row.frames = paper ? prm.paper_frames : prm.frames;
@@ -83,9 +78,9 @@ Table1Row run_row(const Package& pkg, const Table1Params& prm, int workload, int
   long long contacts = 0, pairs = 0, crossings = 0;
   std::vector<double> ms, ms_one;
   const auto timed = [](Stepper& st, HairState& h, std::vector<double>& into) {
-    const auto start = std::chrono::steady_clock::now();
+    const auto start = SteadyClock::now();
     const FrameStats stats = st.frame(h);
-    into.push_back(1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    into.push_back(ms_since(start));
     return stats;
   };
   for (int f = 0; f < row.frames; ++f) {
@@ -99,12 +94,8 @@ Table1Row run_row(const Package& pkg, const Table1Params& prm, int workload, int
   if (row.threads > 1 && one.x != s.x)
     throw Error("bench table1: " + row.workload + " " + row.collisions + " on " + std::to_string(row.threads) +
                 " threads gave other positions than on one");
-  const auto median = [](std::vector<double> v) {
-    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-    return v[v.size() / 2];
-  };
-  row.ms_per_frame = median(ms);
-  row.ms_per_frame_1_thread = row.threads > 1 ? median(ms_one) : row.ms_per_frame;
+  row.ms_per_frame = frame_times(ms).median_ms;
+  row.ms_per_frame_1_thread = row.threads > 1 ? frame_times(ms_one).median_ms : row.ms_per_frame;
   row.scalp_contacts_per_frame = double(contacts) / row.frames;
   row.hair_pairs_per_frame = double(pairs) / row.frames;
   row.hair_crossings_per_frame = double(crossings) / row.frames;
@@ -112,6 +103,12 @@ Table1Row run_row(const Package& pkg, const Table1Params& prm, int workload, int
 }
 
 }  // namespace
+
+MotionSpec table1_motion() {
+  MotionSpec m;
+  m.preset = MotionPreset::shake, m.amplitude_deg = 20, m.frequency_hz = 1;
+  return m;
+}
 
 int table1_threads(const Table1Params& p) {
   return resolve_threads(p.threads);

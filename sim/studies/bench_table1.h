@@ -21,6 +21,7 @@
 #include "collision/point_scalp.h"
 #include "gl/read_package.h"
 #include "sim/scene/grow_skeletons.h"
+#include "sim/scene/scene.h"
 #include "sim/physics/hair_state.h"
 
 namespace hairlod {
@@ -57,6 +58,7 @@ struct Table1Row {
 };
 
 int table1_threads(const Table1Params& params);  // threads resolved
+MotionSpec table1_motion();                       // the head's gentle shake: 20 deg at 1 Hz
 
 using Table1Progress = std::function<void(const std::string&)>;
 std::vector<Table1Row> run_table1(const Package& package, const Table1Params& params, const Table1Progress& progress);

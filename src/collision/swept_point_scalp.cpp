@@ -216,6 +216,7 @@ SweptHit SweptPointScalpCollider::query(const Eigen::Vector3d& p0, const Eigen::
     const double front = im.shell.tolerance_m + best.slack, back = -im.shell.thickness_m - best.slack;
     const double slack0 = edge_slack(p0);
     const Eigen::Vector3d d = p1 - p0;
+    const double grazing = 1e-6 * d.norm();  // |sp - sq| under this: the segment within 1e-6 rad of the plane
     const double cells_long = d.cwiseAbs().maxCoeff() * im.grid.inv_cell;  // NaN and inf: 64 pieces, none on the grid
     const int pieces = cells_long < 64 ? std::max(1, int(cells_long)) : 64;
     Eigen::Vector3i seen0(1, 1, 1), seen1(0, 0, 0);  // the piece before's cells (none)
@@ -239,7 +240,7 @@ SweptHit SweptPointScalpCollider::query(const Eigen::Vector3d& p0, const Eigen::
               if (!(std::abs(sp) <= slack0 && std::abs(sq) <= best.slack)) {  // not both on the plane
                 if (one_side) {  // no crossing: only p1 in the shell
                   if (sq > front || sq < back || beyond_prism(cp, p1, 0, best.slack)) continue;
-                } else if (std::abs(sp - sq) > 1e-6 * d.norm()) {  // a crossing, not grazing: where it meets the plane
+                } else if (std::abs(sp - sq) > grazing) {  // a crossing, not grazing: where it meets the plane
                   if (beyond_prism(cp, p0 + (sp / (sp - sq)) * d, kCrossingPad_m, best.slack) &&
                       (sq > front || sq < back || beyond_prism(cp, p1, 0, best.slack)))
                     continue;

@@ -61,7 +61,7 @@ TEST(ThreadChoice, OneThreadAskedIsOneThreadGiven) {
 }
 
 // A slow frame now and then (a page fault, the machine's hiccup) does not make one thread look
-// faster: a trial is judged against the fastest of the last four frames.
+// faster: a trial is judged against the last four frames, their slowest left out.
 TEST(ThreadChoice, ASlowFrameNowAndThenDoesNotSwitch) {
   ThreadChoice c(2);
   int on_one = 0;
