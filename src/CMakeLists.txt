@@ -58,11 +58,15 @@ add_library(hairlod_core STATIC
   io/atomic_write.cpp
   io/import_mesh.cpp
   io/precheck_file.cpp
+  io/read_groom.cpp
   io/read_hair.cpp
+  io/read_usc_hair.cpp
   io/read_image.cpp
   io/run_plot.cpp
+  io/write_hair.cpp
   io/write_obj.cpp
   io/write_png.cpp
+  io/write_usda.cpp
   synth/synthetic_head.cpp
 )
 target_include_directories(hairlod_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
