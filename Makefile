@@ -71,7 +71,7 @@ demo: build
 	$(BUILD_DIR)/bin/scalp_tools hair-textures --out $(DEMO_OUT)
 	$(BUILD_DIR)/bin/hairsim run --scene assets/scenes/demo_shake.json --out $(BUILD_DIR)/demo/shake
 	@mkdir -p $(DEMO_OUT)/shake
-	cp $(BUILD_DIR)/demo/shake/frame_*.png $(BUILD_DIR)/demo/shake/scene.json $(DEMO_OUT)/shake/
+	cp $(BUILD_DIR)/demo/shake/frame_*.png $(BUILD_DIR)/demo/shake/view_*.png $(BUILD_DIR)/demo/shake/scene.json $(DEMO_OUT)/shake/
 	@echo "demo: package in $(BUILD_DIR)/demo/package, head-shake frames in $(BUILD_DIR)/demo/shake; manifest, quality.png, renders and shake frames in $(DEMO_OUT)/"
 
 test: build

@@ -15,12 +15,15 @@ add_library(hairlod_physics STATIC
   physics/hair_contact.cpp
   physics/hair_crossings.cpp
   physics/integrators.cpp
+  physics/rest_shape.cpp
   physics/scalp_contact.cpp
 )
 target_include_directories(hairlod_physics PUBLIC ${HAIRLOD_SIM_INCLUDES})
 target_link_libraries(hairlod_physics PUBLIC hairlod_collision Eigen3::Eigen PRIVATE hairlod_warnings)
 
 add_library(hairlod_scene STATIC
+  scene/bind_groom.cpp
+  scene/comb_field.cpp
   scene/grow_skeletons.cpp
   scene/head_motion.cpp
   scene/run_scene.cpp
@@ -58,6 +61,7 @@ target_link_libraries(hairlod_studies PUBLIC hairlod_lod hairlod_scene hairlod_p
 add_library(hairlod_sim_cli STATIC
   cli/bullet_command.cpp
   cli/guides_command.cpp
+  cli/hair_export.cpp
   cli/plan_command.cpp
   cli/run_command.cpp
   cli/scale_command.cpp

@@ -42,7 +42,9 @@ add_executable(hairlod_tests
   sim/lod/test_hair_surface.cpp
   sim/lod/test_lod_geometry.cpp
   sim/lod/test_lod_select.cpp
+  sim/scene/test_combed_hair.cpp
   sim/scene/test_grow_skeletons.cpp
+  sim/scene/test_groom.cpp
   sim/scene/test_head_motion.cpp
   sim/scene/test_run_scene.cpp
   sim/scene/test_scene.cpp
@@ -57,6 +59,7 @@ target_compile_definitions(hairlod_tests PRIVATE
   HAIRLOD_ASSETS_DEFAULT="${HAIRLOD_ASSETS_DEFAULT}"
   HAIRLOD_ASSIMP_MODELS_DEFAULT="${HAIRLOD_ASSIMP_MODELS}"
   HAIRLOD_SYNTHETIC_HEAD_OBJ="${HAIRLOD_SYNTHETIC_HEAD}"
+  HAIRLOD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   HAIRLOD_VALIDATE_GLTF_JS="${CMAKE_CURRENT_SOURCE_DIR}/gltf/validate_gltf.js"
   HAIRLOD_GLTF_VALIDATOR_DIR="${PROJECT_BINARY_DIR}/tools/node_modules/gltf-validator")
 add_dependencies(hairlod_tests synthetic_head)

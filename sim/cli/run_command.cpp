@@ -14,6 +14,7 @@
 #include "io/write_png.h"
 #include "render/offscreen_gl.h"
 #include "render/render_scene.h"
+#include "sim/cli/hair_export.h"
 #include "sim/lod/hair_geometry.h"
 #include "sim/lod/hair_view.h"
 #include "sim/lod/lod_geometry.h"
@@ -42,6 +43,16 @@ void show_progress(int frame, int frames) {
 json accuracy_json(const FrameAccuracy& a) {
   return {{"max_stretch", a.max_stretch}, {"p99_stretch", a.p99_stretch}, {"beneath_surface", a.beneath},
           {"pairs_under_tolerance", a.pairs_under_tolerance}, {"energy_j", a.energy_j}};
+}
+
+// Where the groom's roots went (bind_groom.h).
+json groom_json(const BoundGroom& g) {
+  std::vector<double> to_head = g.root_to_head_m;
+  std::sort(to_head.begin(), to_head.end());
+  return {{"strands_in_file", g.place.size()}, {"kept", g.source.size()}, {"on_scalp", g.on_scalp},
+          {"on_head", g.on_head}, {"off", g.off}, {"too_short", g.too_short}, {"dropped", g.dropped},
+          {"root_to_head_m", {{"median", to_head.empty() ? 0.0 : to_head[to_head.size() / 2]},
+                              {"max", to_head.empty() ? 0.0 : to_head.back()}}}};
 }
 
 json pose_json(const Eigen::Isometry3d& p) {
@@ -78,16 +89,31 @@ class FrameRenderer {
         lod_(scene.hair.masses, per_segment_, lod_style_for(surface_area(package.scalp), scene.hair.strands)),
         centre_head_(drape_centre(package.scalp).cast<float>()) {}
 
-  // The frame's PNG and what it drew.
+  // The frame's PNG (frame_NNNN.png, from the scene's camera or the side)
+  // and what it drew.
   json render(const RunFrame& f) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%04d.png", f.index);
+    return render(f, name, std::nullopt);
+  }
+  // view_SIDE.png: the frame framed from a side of the world (front +Z, back,
+  // left +X, right), the head's own sides when it is upright.
+  json render_view(const RunFrame& f, const std::string& side) {
+    const double azimuth = side == "back" ? 180 : side == "left" ? 90 : side == "right" ? -90 : 0;
+    return render(f, "view_" + side + ".png", azimuth);
+  }
+  double seconds() const { return seconds_; }
+
+ private:
+  json render(const RunFrame& f, const std::string& name, std::optional<double> azimuth_deg) {
     const auto start = SteadyClock::now();
     const std::vector<GlPrimitive> prims = posed_head_primitives(package_, f.pose);
     RenderRequest req;
-    req.view = View::side;
+    req.view = azimuth_deg ? View::front : View::side;
     req.width = scene_.outputs.render_size_px[0], req.height = scene_.outputs.render_size_px[1];
     req.kajiya_kay = scene_.render.kajiya_kay;
-    req.camera = scene_camera(scene_.render, f.t_s);
-    if (!req.camera) req.camera = framing_camera(prims, req.view);
+    if (!azimuth_deg) req.camera = scene_camera(scene_.render, f.t_s);
+    if (!req.camera) req.camera = framing_camera(prims, req.view, azimuth_deg.value_or(0));
     const std::vector<Eigen::Vector3f> roots = segment_roots(f.positions, size_t(scene_.hair.masses * per_segment_));
     choose_levels(scene_.render, {req.camera->eye, req.camera->fov_y_deg, req.height, 2.0 * lod_.style().cluster_radius_m},
                   roots, levels_);
@@ -97,8 +123,6 @@ class FrameRenderer {
     const double build_ms = ms_since(build_start);
     std::vector<const GlPrimitive*> drawn = hair_.drawn();
     drawn.insert(drawn.begin(), {&prims[0], &prims[1]});
-    char name[32];
-    std::snprintf(name, sizeof name, "frame_%04d.png", f.index);
     write_file_atomically(dir_ / name, png_bytes(renderer_.render(drawn, req)));
     seconds_ += seconds_since(start);
     return {{"index", f.index}, {"file", name}, {"camera_distance_m", (req.camera->eye - req.camera->target).norm()},
@@ -106,9 +130,7 @@ class FrameRenderer {
             {"vertices", counts.vertices}, {"triangles", counts.triangles}, {"lines", counts.lines},
             {"build_ms", build_ms}};
   }
-  double seconds() const { return seconds_; }
 
- private:
   const Scene& scene_;
   const Package& package_;
   std::filesystem::path dir_;
@@ -135,20 +157,28 @@ void run(const RunOptions& o) {
 
   FramesWriter frames(dir);
   std::optional<FrameRenderer> renderer;
-  if (!scene.outputs.render_frames.empty()) renderer.emplace(scene, package, dir);
+  if (!scene.outputs.render_frames.empty() || !scene.outputs.render_views.empty()) renderer.emplace(scene, package, dir);
+  std::optional<HairExport> hair_export;
+  if (scene.outputs.hair_files || scene.outputs.usda)
+    hair_export.emplace(scene, drape_centre(package.scalp), dir, scene_recorded_frames(scene).back());
   json renders = json::array();
+  RunFrame last;  // for render_views
   const RunSummary r = run_scene(scene, package, [&](const RunFrame& f) {
     frames.add(f);  // every frames_every-th and every render frame
     if (f.render) renders.push_back(renderer->render(f));
+    if (hair_export) hair_export->add(f);
+    if (!scene.outputs.render_views.empty()) last = f;
   }, show_progress);
   if (!r.finite)
     throw Error(o.scene + ": the simulation blew up at frame " + std::to_string(r.first_bad_frame) +
                 " (a mass position is not finite); try a smaller time step or more substeps, or another integrator");
 
+  for (const std::string& side : scene.outputs.render_views) renders.push_back(renderer->render_view(last, side));
+  if (hair_export) hair_export->commit();
   const double render_s = renderer ? renderer->seconds() : 0.0;
   const RunAccuracy& a = r.accuracy;
   const double under_share = a.close_pairs_found ? double(a.pairs_under_tolerance) / double(a.close_pairs_found) : 0.0;
-  const json index = {
+  json index = {
       {"format", "frames.bin: float32 x y z per mass, masses in strand order, frames in this order"},
       {"strands", r.strands}, {"masses_per_strand", r.masses_per_strand}, {"frame_s", scene.time.frame_s},
       {"frames_simulated", r.frames}, {"frames", frames.index()}, {"renders", renders},
@@ -168,6 +198,7 @@ void run(const RunOptions& o) {
                      {"ms_per_frame", 1e3 * r.timings.simulate_s / r.frames}, {"max_frame_ms", r.timings.max_frame_ms},
                      {"frames_on_all_threads", r.timings.frames_on_all_threads}}},
       {"threads", scene_threads(scene)}};
+  if (r.groom) index["groom"] = groom_json(*r.groom);
   frames.commit();
   write_file_atomically(dir / "frames.json", index.dump(2) + "\n");
   write_file_atomically(dir / "scene.json", scene_to_json(scene, dir).dump(2) + "\n");
@@ -181,6 +212,13 @@ void run(const RunOptions& o) {
                100 * a.max_stretch, 100 * a.p99_stretch, a.max_beneath,
                std::string(collision_surface_name(scene.collision.surface)).c_str(), a.frames_with_beneath,
                a.pairs_under_tolerance, a.close_pairs_found, 100 * under_share, a.energy_max_drift_j);
+  if (r.groom)
+    std::fprintf(stderr, "hairsim run: groom: %zu strands in the file, %d roots on the scalp, %d on the head, %d off, "
+                 "%d too short; %zu kept\n", r.groom->place.size(), r.groom->on_scalp, r.groom->on_head, r.groom->off,
+                 r.groom->too_short, r.groom->source.size());
+  if (hair_export)
+    std::fprintf(stderr, "hairsim run: exported %d HAIR files%s\n", hair_export->hair_files(),
+                 scene.outputs.usda ? " and hair.usda" : "");
   if (scene.collision.hair_continuous)
     std::fprintf(stderr, "hairsim run: hair_continuous: %lld segment pairs kept from passing through each other, "
                  "%lld strands carried with the head for a substep, %lld pairs left meeting\n", a.hair_crossings, a.strands_stopped,

@@ -17,7 +17,7 @@ void restore_lengths(HairState& s, const ScalpContact* scalp, const ScalpContact
   for (size_t i = std::max(from, base + 1); i < base + n; ++i) {
     const Eigen::Vector3d d = s.x[i] - s.x[i - 1];
     const double len = d.norm();
-    s.x[i] = s.x[i - 1] + s.rest_length_m * (len > 0 ? Eigen::Vector3d(d / len) : Eigen::Vector3d(0, -1, 0));
+    s.x[i] = s.x[i - 1] + s.rest(i) * (len > 0 ? Eigen::Vector3d(d / len) : Eigen::Vector3d(0, -1, 0));
     if (scalp) keep_mass_outside(*scalp, end_poses, s, i);
   }
 }

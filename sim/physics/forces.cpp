@@ -34,7 +34,7 @@ void add_gravity(const HairState& s, const HairPhysics& p, Forces& f, StrandRang
 void add_springs(const HairState& s, const HairPhysics& p, Forces& f) {
   const size_t n = size_t(s.masses_per_strand);
   for (size_t i = 0; i + 1 < s.x.size(); ++i)
-    if ((i + 1) % n) spring(s, i, i + 1, p.stiffness_n_per_m, p.spring_damping_n_s_per_m, s.rest_length_m, f);
+    if ((i + 1) % n) spring(s, i, i + 1, p.stiffness_n_per_m, p.spring_damping_n_s_per_m, s.rest(i + 1), f);
 }
 
 void add_bending(const HairState& s, const HairPhysics& p, Forces& f, StrandRange r) {
@@ -42,7 +42,7 @@ void add_bending(const HairState& s, const HairPhysics& p, Forces& f, StrandRang
   const size_t n = size_t(s.masses_per_strand);
   const auto [begin, end] = masses_of(s, r);
   for (size_t i = begin; i + 2 < end; ++i)
-    if (i % n + 2 < n) spring(s, i, i + 2, p.bending_n_per_m, 0, 2 * s.rest_length_m, f);
+    if (i % n + 2 < n) spring(s, i, i + 2, p.bending_n_per_m, 0, s.rest(i + 1) + s.rest(i + 2), f);
 }
 
 void add_air_friction(const HairState& s, const HairPhysics& p, Forces& f, StrandRange r) {
@@ -64,11 +64,11 @@ double total_energy(const HairState& s, const HairPhysics& p) {
   for (size_t i = 0; i < s.x.size(); ++i) {
     e += 0.5 * s.mass_kg * s.v[i].squaredNorm() + s.mass_kg * p.gravity_mps2 * s.x[i].y();
     if ((i + 1) % n && i + 1 < s.x.size()) {
-      const double d = (s.x[i + 1] - s.x[i]).norm() - s.rest_length_m;
+      const double d = (s.x[i + 1] - s.x[i]).norm() - s.rest(i + 1);
       e += 0.5 * p.stiffness_n_per_m * d * d;
     }
     if (p.bending_n_per_m != 0 && i % n + 2 < n) {
-      const double d = (s.x[i + 2] - s.x[i]).norm() - 2 * s.rest_length_m;
+      const double d = (s.x[i + 2] - s.x[i]).norm() - s.rest(i + 1) - s.rest(i + 2);
       e += 0.5 * p.bending_n_per_m * d * d;
     }
   }
@@ -82,7 +82,7 @@ template <class F>
 void for_each_stretch(const HairState& s, F&& f) {
   const size_t n = size_t(s.masses_per_strand);
   for (size_t i = 0; i + 1 < s.x.size(); ++i)
-    if ((i + 1) % n) f(std::abs((s.x[i + 1] - s.x[i]).norm() / s.rest_length_m - 1));
+    if ((i + 1) % n) f(std::abs((s.x[i + 1] - s.x[i]).norm() / s.rest(i + 1) - 1));
 }
 
 }  // namespace

@@ -4,10 +4,12 @@
 //   gravity       f_i += m g (0, -1, 0)
 //   springs       for each segment (i, j = i + 1), d = x_j - x_i, u = d / |d|:
 //                 f_i += [k (|d| - L) + c ((v_j - v_i) . u)] u,  f_j -= the same
+//                 (L the segment's rest length, HairState::rest)
 //   bending       the same spring law between i and i + 2 with its rest
-//                 length 2 L and stiffness k_b (a linear stand-in for
+//                 length L_{i+1} + L_{i+2} and stiffness k_b (a linear stand-in for
 //                 bending stiffness; 0 in the paper's model)
 //   air friction  f_i += -c_air (v_i - wind)        (the paper's, plus wind)
+// (The shape force that holds a style is follow-the-leader's: integrators.h.)
 #include <utility>
 #include <vector>
 

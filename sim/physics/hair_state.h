@@ -11,12 +11,20 @@ namespace hairlod {
 
 struct HairState {
   int masses_per_strand = 0;
-  double rest_length_m = 0;  // between consecutive masses
+  double rest_length_m = 0;  // between consecutive masses (their mean when link_rest_m is given)
   double mass_kg = 0;        // of each mass
   std::vector<Eigen::Vector3d> x, v;  // world positions (m) and velocities (m/s)
   std::vector<Eigen::Vector3d> root_head, normal_head;  // per strand: root and scalp normal in the head frame
+  // Per mass: the rest length of the segment from its parent (roots: 0), for
+  // strands of different lengths (grooms); empty: rest_length_m everywhere.
+  std::vector<double> link_rest_m;
+  // Per mass: the shape force's rest offset from its parent, head frame
+  // (roots: 0; sim/physics/rest_shape.h); empty: no shape force.
+  std::vector<Eigen::Vector3d> shape_head;
   int strands() const { return masses_per_strand ? int(x.size()) / masses_per_strand : 0; }
   bool is_root(size_t i) const { return i % size_t(masses_per_strand) == 0; }
+  // The rest length of the segment from mass i's parent to i.
+  double rest(size_t i) const { return link_rest_m.empty() ? rest_length_m : link_rest_m[i]; }
 };
 
 // The masses' positions in single precision, as geometry and rendering take them.
@@ -38,6 +46,9 @@ struct HairPhysics {
   // against it (section 2.1, steps 2-4).
   double scalp_friction_n_s_per_m = 0, scalp_absorption_n_s_per_m = 0, scalp_repulsion_n_s_per_m = 0;
   double coulomb_mu = 0.3;                    // the projection response's friction
+  // The shape force (sim/physics/rest_shape.h), on states with shape_head:
+  // F_i = k_shape (x_parent + R shape_head_i - x_i), R the head's rotation (integrators.h, ftl).
+  double shape_stiffness_n_per_m = 0.1;
   bool operator==(const HairPhysics&) const = default;
 };
 

@@ -130,9 +130,10 @@ StepStats implicit_euler_step(HairState& s, const StepInputs& in, StepScratch& w
       A.add(m - 1, m - 1, diagonal);
     }
     for (int m = 1; m < n; ++m)
-      add_spring_to_system(s, base, m - 1, m, p.stiffness_n_per_m, p.spring_damping_n_s_per_m, s.rest_length_m, dt, A, b);
+      add_spring_to_system(s, base, m - 1, m, p.stiffness_n_per_m, p.spring_damping_n_s_per_m, s.rest(base + m), dt, A, b);
     if (p.bending_n_per_m != 0)
-      for (int m = 2; m < n; ++m) add_spring_to_system(s, base, m - 2, m, p.bending_n_per_m, 0, 2 * s.rest_length_m, dt, A, b);
+      for (int m = 2; m < n; ++m)
+        add_spring_to_system(s, base, m - 2, m, p.bending_n_per_m, 0, s.rest(base + m - 1) + s.rest(base + m), dt, A, b);
     if (!A.solve(b)) throw Error("implicit Euler: the step's matrix is not positive definite");
     for (int m = 1; m < n; ++m) {
       s.v[base + m] += b.segment<3>(3 * (m - 1));
@@ -179,7 +180,7 @@ StepStats xpbd_step(HairState& s, const StepInputs& in, StepScratch& w) {
     const double len = d.norm();
     if (len == 0) continue;
     const double wi = s.is_root(i) ? 0 : inv_m;
-    const double dlambda = (-(len - s.rest_length_m) - alpha * w.lambda[i]) / (wi + inv_m + alpha);
+    const double dlambda = (-(len - s.rest(i + 1)) - alpha * w.lambda[i]) / (wi + inv_m + alpha);
     w.lambda[i] += dlambda;
     const Vec3 corr = dlambda * d / len;  // gradient of C = |x_j - x_i| - L is -u for i, +u for j
     s.x[i] -= wi * corr;
@@ -220,13 +221,18 @@ int ftl_strands(HairState& s, const StepInputs& in, StepScratch& w, const int* s
   const auto restore = [&](size_t i) {  // at rest length from the parent, towards the prediction
     const Vec3 d = predicted[i] - s.x[i - 1];
     const double len = d.norm();
-    return len > 0 ? Vec3(s.x[i - 1] + s.rest_length_m * d / len) : Vec3(s.x[i - 1] + s.rest_length_m * Vec3(0, -1, 0));
+    return len > 0 ? Vec3(s.x[i - 1] + s.rest(i) * d / len) : Vec3(s.x[i - 1] + s.rest(i) * Vec3(0, -1, 0));
   };
   const bool collide = in.scalp && in.response == ContactResponse::projection;
+  // The shape force, by backward Euler on the mass itself beside its placed parent.
+  const bool shaped = !s.shape_head.empty() && p.shape_stiffness_n_per_m > 0;
+  const double a = p.shape_stiffness_n_per_m * dt * dt / s.mass_kg;
+  const Eigen::Matrix3d world_from_head = in.pose1.linear();
   int contacts = 0;
   for (size_t m = 1; m < n; ++m)
     for (int j = 0; j < count; ++j) {
       const size_t i = size_t(strand[j]) * n + m;
+      if (shaped) predicted[i] = (predicted[i] + a * (s.x[i - 1] + world_from_head * s.shape_head[i])) / (1 + a);
       s.x[i] = restore(i);
       // A mass whose whole move, from where it was to where the length puts
       // it, meets no scalp stays outside (its move is one query). Otherwise
@@ -315,6 +321,9 @@ const char* integrator_name(Integrator i) {
 }
 
 StepStats step(Integrator method, HairState& s, const StepInputs& in, StepScratch& scratch) {
+  if (!s.shape_head.empty() && method != Integrator::ftl)
+    throw Error(std::string("a styled or groomed hair's shape is held by the ftl integrator only, not ") +
+                integrator_name(method) + ": set \"integrator\": \"ftl\"");
   switch (method) {
     case Integrator::paper: return paper_step(s, in, scratch);
     case Integrator::verlet: return verlet_step(s, in, scratch);

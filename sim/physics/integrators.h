@@ -18,7 +18,17 @@
 //                   v = (x - x_old) / dt
 //   ftl             dynamic follow-the-leader (Mueller et al. 2012): predict,
 //                   place each mass at rest length from its projected
-//                   parent, velocity corrected by -damping * d_{i+1} / dt
+//                   parent, velocity corrected by -damping * d_{i+1} / dt;
+//                   the one integrator with the shape force that holds a
+//                   style (the others throw Error on a state with shape_head):
+//                   f_i = k_s (x_{i-1} + R o_i - x_i), a zero-length spring
+//                   from each mass to where the style puts it beside its
+//                   parent (o_i = HairState::shape_head, head frame; R the
+//                   head's rotation: a global shape constraint as TressFX's,
+//                   on the parent's frame carried by the head). Taken by
+//                   backward Euler on x_i beside the parent already placed:
+//                   p_i <- (p_i + a (x_{i-1} + R o_i)) / (1 + a), a = k_s dt^2 / m,
+//                   stable for any k_s. It acts on i alone (not in total_energy).
 #include <string>
 #include <vector>
 

@@ -106,7 +106,7 @@ inline Eigen::Vector3d segment_start(const HairState& s, const Eigen::Isometry3d
 inline int keep_mass_outside(const ScalpContact& scalp, const ScalpContact::StepPoses& end_poses, HairState& s,
                              size_t i) {
   const Eigen::Vector3d start = segment_start(s, end_poses.pose1, i);
-  return keep_outside_at_length(scalp, end_poses, s.x[i - 1], s.rest_length_m, s.x[i], &start);
+  return keep_outside_at_length(scalp, end_poses, s.x[i - 1], s.rest(i), s.x[i], &start);
 }
 
 // The projection response after a step from x_prev, for every non-root

@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "core/seeded_rng.h"
+#include "sim/scene/comb_field.h"
 
 namespace hairlod {
 
@@ -59,7 +60,42 @@ class RadialScalp {
   std::vector<double> r_;
 };
 
+// Strand from `root` along the comb field to the equator, then hanging, as
+// grow_skeletons.h says: the masses' positions.
+std::vector<Eigen::Vector3d> combed_strand(const Eigen::Vector3d& root, const Eigen::Vector3d& normal,
+                                           const RadialScalp& scalp, const CombField& field, const GrowParams& p,
+                                           double rest) {
+  std::vector<Eigen::Vector3d> x(size_t(p.masses)), across(size_t(p.masses));
+  Eigen::Vector3d at = root;
+  bool hanging = false;
+  for (int m = 0; m < p.masses; ++m) {
+    x[size_t(m)] = at;
+    const Eigen::Vector3d out = (at - field.centre).normalized();
+    hanging = hanging || out.y() <= 0;
+    Eigen::Vector3d d = hanging ? Eigen::Vector3d(0, -1, 0) : comb_direction(field, at);
+    if (m == 0) d = (0.7 * normal + d).normalized();  // up off the scalp
+    across[size_t(m)] = d.cross(out).norm() > 1e-9 ? Eigen::Vector3d(d.cross(out).normalized()) : out.unitOrthogonal();
+    const double lift = 0.002 + 0.008 * m / std::max(1, p.masses - 1);
+    const Eigen::Vector3d next = scalp.outside(at + rest * d, lift);
+    at = at + rest * (next - at).normalized();
+  }
+  if (p.curl_amplitude_m > 0)
+    for (int m = 1; m < p.masses; ++m) {
+      const double s = m * rest, ramp = std::min(1.0, s / 0.03);
+      x[size_t(m)] += p.curl_amplitude_m * ramp * std::sin(2 * M_PI * s / p.curl_period_m) * across[size_t(m)];
+    }
+  return x;
+}
+
 }  // namespace
+
+Eigen::Vector3d crown_whorl(const PackageRoots& roots, const Eigen::Vector3d& centre) {
+  Eigen::Vector3d best = centre;
+  double most = -1e300;
+  for (const auto& r : roots.position)
+    if (const double a = (r - centre).normalized().dot(kWhorlDirection); a > most) most = a, best = r;
+  return best;
+}
 
 HairState grow_skeletons(const PackageRoots& roots, const GrowParams& p, const GrowLayout& layout) {
   if (p.strands < 1 || p.masses < 2 || !(p.length_m > 0) || !(p.strand_mass_kg > 0) || layout.skeletons_per_root < 1 ||
@@ -81,6 +117,9 @@ HairState grow_skeletons(const PackageRoots& roots, const GrowParams& p, const G
   s.mass_kg = p.strand_mass_kg / p.masses;
   const Eigen::Vector3d down(0, -1, 0);
   const RadialScalp scalp(roots, layout.drape_centre);
+  const CombField field{layout.drape_centre, layout.whorl, p.parting_x_m};
+  const bool combed = p.style == HairStyle::combed;
+  if (combed && p.curl_amplitude_m > 0) s.link_rest_m.reserve(size_t(p.strands) * size_t(p.masses));
   for (int r : order) {
     const Eigen::Vector3d n = roots.normal[size_t(r)];
     Eigen::Vector3d t = down - down.dot(n) * n;  // steepest descent on the scalp
@@ -93,6 +132,15 @@ HairState grow_skeletons(const PackageRoots& roots, const GrowParams& p, const G
       const Eigen::Vector3d root = roots.position[size_t(r)] + offset * offsets[k];
       s.root_head.push_back(root);
       s.normal_head.push_back(n);
+      if (combed) {
+        const std::vector<Eigen::Vector3d> x = combed_strand(root, n, scalp, field, p, s.rest_length_m);
+        for (int m = 0; m < p.masses; ++m) {
+          s.x.push_back(x[size_t(m)]);
+          s.v.push_back(Eigen::Vector3d::Zero());
+          if (p.curl_amplitude_m > 0) s.link_rest_m.push_back(m ? (x[size_t(m)] - x[size_t(m) - 1]).norm() : 0.0);
+        }
+        continue;
+      }
       // Downhill around the centre until the equator, then straight down,
       // kept 2 mm outside the scalp.
       Eigen::Vector3d x = root;
@@ -108,6 +156,11 @@ HairState grow_skeletons(const PackageRoots& roots, const GrowParams& p, const G
         x = x + s.rest_length_m * (next - x).normalized();
       }
     }
+  }
+  if (!s.link_rest_m.empty()) {
+    double sum = 0;
+    for (double l : s.link_rest_m) sum += l;
+    s.rest_length_m = sum / double(s.strands() * (p.masses - 1));
   }
   return s;
 }

@@ -7,13 +7,26 @@
 // mass kept 2 mm outside the scalp (the scalp as a radius per direction
 // from the centre, read off all the package's roots). It starts resting on
 // the head rather than sticking out or through it; the simulator then lets
-// it settle.
+// it settle. That is the style "drape" (the paper's scenes).
+//
+// The style "combed" grows a hairstyle instead: from its root each strand
+// lifts off the scalp and follows the comb field (comb_field.h: back from the
+// face, away from a side parting, round a crown whorl) to the centre's
+// equator, then hangs; each mass 2 mm outside the scalp at the root, rising
+// to 10 mm at the tip (the hair from the front lies over the hair behind it).
+// A wave of curl_amplitude_m and curl_period_m along the strand, across its
+// way and along the head, starts over its first 3 cm. Its rest lengths are
+// the grown curve's; the simulator holds the shape with the shape force from
+// its rest shape (sim/physics/rest_shape.h) and does not settle it.
 #include <cstdint>
 
 #include "gl/read_package.h"
 #include "sim/physics/hair_state.h"
+#include "sim/physics/rest_shape.h"
 
 namespace hairlod {
+
+enum class HairStyle { drape, combed };
 
 // The hair's own parameters (the scene's "hair" keys).
 struct GrowParams {
@@ -22,6 +35,11 @@ struct GrowParams {
   double length_m = 0.25;         // rest length of a skeleton
   double strand_mass_kg = 0.001;  // total mass of a skeleton
   uint64_t seed = 1;              // the roots' shuffle
+  HairStyle style = HairStyle::drape;
+  double parting_x_m = 0.025;     // combed: the side parting's x, head frame
+  double curl_amplitude_m = 0;    // combed: the wave's amplitude (0: straight)
+  double curl_period_m = 0.04;    // combed: its period along the strand
+  RestShape rest_shape = RestShape::sag_free;  // combed hair and grooms: the shape force's rest
   bool operator==(const GrowParams&) const = default;
 };
 
@@ -33,11 +51,15 @@ struct GrowLayout {
   int skeletons_per_root = 1;
   double cluster_offset_m = 0.003;
   Eigen::Vector3d drape_centre = Eigen::Vector3d::Zero();  // see drape_centre()
+  Eigen::Vector3d whorl = Eigen::Vector3d::Zero();  // combed: see crown_whorl()
 };
 
 // A centre for the drape: the middle of the scalp's box, lowered by 40 % of
 // its height (near the cranium's centre for a scalp that reaches the ears).
 Eigen::Vector3d drape_centre(const TriMesh& scalp);
+
+// The crown whorl: the root farthest along kWhorlDirection from the centre.
+Eigen::Vector3d crown_whorl(const PackageRoots& roots, const Eigen::Vector3d& centre);
 
 // In the head frame (the identity pose); `strands` roots give strands *
 // skeletons_per_root skeletons. Throws Error when the package has fewer

@@ -19,6 +19,10 @@ RunSummary run_scene(const Scene& sc, const Package& package, const FrameSink& k
   out.timings.grow_s = sim.grow_s, out.timings.settle_s = sim.settle_s;
   const HairState& s = sim.state();
   out.strands = s.strands(), out.masses_per_strand = s.masses_per_strand;
+  if (sim.groom()) {
+    out.groom = *sim.groom();
+    out.groom->state = {};
+  }
 
   const TriMesh& surface = sc.collision.surface == CollisionSurface::head ? package.head : package.scalp;
   const AccuracyProbe probe(surface, drape_centre(package.scalp),

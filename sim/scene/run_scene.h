@@ -5,10 +5,12 @@
 // made (the caller writes or renders it; nothing piles up here); the run
 // stops at the first frame with a position that is not finite.
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "gl/read_package.h"
 #include "sim/physics/accuracy.h"
+#include "sim/scene/bind_groom.h"
 #include "sim/scene/scene.h"
 
 namespace hairlod {
@@ -51,6 +53,7 @@ struct RunSummary {
   RunAccuracy accuracy;
   bool finite = true;
   int first_bad_frame = -1;  // the first frame with a position not finite
+  std::optional<BoundGroom> groom;  // the groom's binding (its state left empty); none for grown hair
 };
 
 // Frame 0 (the settled hair), every frames_every-th frame and every render

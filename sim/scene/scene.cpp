@@ -8,6 +8,7 @@
 
 #include "core/error.h"
 #include "core/machine.h"
+#include "geometry/head_frame.h"
 #include "sim/scene/scene_keys.h"
 
 namespace hairlod {
@@ -41,6 +42,10 @@ constexpr std::string_view kScalpCollisionNames[] = {"none", "paper_exhaustive",
 constexpr std::string_view kLevelChoiceNames[] = {"by_distance", "by_width", "strands", "clusters", "strips"};
 constexpr std::string_view kCollisionSurfaceNames[] = {"head", "scalp"};
 constexpr std::string_view kHairCollisionNames[] = {"none", "paper_exhaustive", "paper_strand_boxes", "uniform_grid"};
+constexpr std::string_view kHairStyleNames[] = {"drape", "combed"};
+constexpr std::string_view kRestShapeNames[] = {"geometric", "sag_free"};
+static_assert(in_order(kAllHairStyles) && std::size(kHairStyleNames) == std::size(kAllHairStyles));
+static_assert(in_order(kAllRestShapes) && std::size(kRestShapeNames) == std::size(kAllRestShapes));
 
 static_assert(in_order(kAllRepresentations) && std::size(kRepresentationNames) == std::size(kAllRepresentations));
 static_assert(in_order(kAllMotionPresets) && std::size(kMotionPresetNames) == std::size(kAllMotionPresets));
@@ -193,6 +198,52 @@ const Key<Scene> kHairKeys[] = {
     choice<&Scene::representation>("representation", kRepresentationNames,
                                    "strands: a skeleton per root; clusters: three per root (the paper's cylinders)"),
     key<&Scene::hair, &GrowParams::seed>("seed", "", kAnyFinite, "every random choice in growing the hair"),
+    choice<&Scene::hair, &GrowParams::style>("style", kHairStyleNames,
+                                             "drape (the paper's scenes: downhill, then hanging, settled) or "
+                                             "combed (a hairstyle from a comb field: sim/scene/grow_skeletons.h)"),
+    key<&Scene::hair, &GrowParams::parting_x_m>("parting_x_m", "m", kAnyFinite, "combed: the side parting's x"),
+    key<&Scene::hair, &GrowParams::curl_amplitude_m>("curl_amplitude_m", "m", kNonNegative,
+                                                     "combed: the wave's amplitude (0: straight)"),
+    key<&Scene::hair, &GrowParams::curl_period_m>("curl_period_m", "m", kPositive, "combed: the wave's period"),
+    choice<&Scene::hair, &GrowParams::rest_shape>(
+        "rest_shape", kRestShapeNames,
+        "combed hair and grooms: the shape force's rest, geometric (the style; it sags) or sag_free (solved so "
+        "the style is at rest under gravity: sim/physics/rest_shape.h)"),
+    key<&Scene::physics, &HairPhysics::shape_stiffness_n_per_m>(
+        "shape_stiffness_n_per_m", "N/m", kNonNegative,
+        "combed hair and grooms (ftl only): the zero-length spring to each mass's place in the style"),
+};
+
+// The groom's file: a path relative to the scene's folder, as the package's.
+void read_groom_file(const Reader& r, const std::string& name, Scene& s) {
+  const json& v = r.at(name);
+  if (!v.is_string() || v.get<std::string>().empty())
+    r.error(key_quoted(r.full(name)) + " must be a non-empty string (a .hair or .data file), not " + describe_type(v));
+  s.groom.file = v.get<std::string>();
+}
+
+void read_groom_units(const Reader& r, const std::string& name, Scene& s) {
+  const json& v = r.at(name);
+  if (!v.is_string() || !parse_unit(v.get<std::string>()))
+    r.error(key_quoted(r.full(name)) + " must be a unit's name (m, cm, mm, in, ...), not " + v.dump());
+  s.groom.units = v.get<std::string>();
+}
+
+const Key<Scene> kGroomKeys[] = {
+    custom<Scene>("file", "string (a file)",
+                  "a groom made elsewhere, .hair (Cem Yuksel's HAIR) or .data (USC-HairSalon), relative to the "
+                  "scene file; instead of growing the hair (hair.strands and hair.length_m are then unused)",
+                  read_groom_file, [](const Scene& s) { return json(s.groom.file.string()); },
+                  [](const Scene& s) { return !s.groom.file.empty(); }),
+    custom<Scene>("units", "string", "the groom's unit; without, its head's (the package's manifest)",
+                  read_groom_units, [](const Scene& s) { return json(s.groom.units); },
+                  [](const Scene& s) { return !s.groom.units.empty(); }),
+    key<&Scene::groom, &GroomSpec::on_scalp_m>("on_scalp_m", "m", kNonNegative,
+                                               "a root this near the scalp is bound to it"),
+    key<&Scene::groom, &GroomSpec::on_head_m>("on_head_m", "m", kNonNegative,
+                                              "else a root this near the head is bound to the head; farther, dropped"),
+    key<&Scene::groom, &GroomSpec::drop_off_scalp>("drop_off_scalp", "", kAnyFinite,
+                                                   "drop the strands bound to the head too"),
 };
 
 const Key<Scene> kMotionKeys[] = {
@@ -264,12 +315,34 @@ const Key<Scene> kCollisionKeys[] = {
         "(sim/physics/hair_crossings.h); works with any hair setting, none included"),
 };
 
+void read_render_views(const Reader& r, const std::string& name, Scene& s) {
+  const json& list = r.array(name);
+  s.outputs.render_views.clear();
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const json& v = list[i];
+    const std::string text = v.is_string() ? v.get<std::string>() : "";
+    if (text != "front" && text != "back" && text != "left" && text != "right")
+      r.error(key_quoted(r.full(name + "[" + std::to_string(i) + "]")) + " = " + v.dump() +
+              " is not a side: front, back, left or right");
+    s.outputs.render_views.push_back(text);
+  }
+}
+
 const Key<Scene> kOutputsKeys[] = {
     key<&Scene::outputs, &OutputsSpec::frames_every>("frames_every", "", closed(1, 1e6),
                                                      "record every n-th frame in frames.bin"),
     key<&Scene::outputs, &OutputsSpec::render_frames>("render_frames", "", closed(0, std::numeric_limits<int>::max()),
                                                       "frames to render as frame_NNNN.png (0 .. the last frame)"),
     key<&Scene::outputs, &OutputsSpec::render_size_px>("render_size_px", "px", closed(16, 8192), "width, height"),
+    key<&Scene::outputs, &OutputsSpec::hair_files>("hair_files", "", kAnyFinite,
+                                                   "every recorded frame as hair/frame_NNNN.hair (HAIR format, metres, head at its pose)"),
+    key<&Scene::outputs, &OutputsSpec::usda>("usda", "", kAnyFinite,
+                                             "every recorded frame as a time sample of hair.usda (USD BasisCurves, text)"),
+    custom<Scene>("render_views", "list of strings",
+                  "also render the last frame from these sides of the head: front, back, left, right "
+                  "(view_NAME.png)",
+                  read_render_views, [](const Scene& s) { return json(s.outputs.render_views); },
+                  [](const Scene& s) { return !s.outputs.render_views.empty(); }),
 };
 
 const Key<Scene> kRenderKeys[] = {
@@ -324,6 +397,7 @@ struct SectionTable {
 
 const SectionTable kSections[] = {
     {"hair", kHairKeys, "The base skeletons: how many, their masses and springs."},
+    {"groom", kGroomKeys, "A groom made elsewhere, bound to the package's scalp, instead of grown hair."},
     {"motion", kMotionKeys, "The head's motion: a preset, or keyframes."},
     {"wind", kWindKeys, "The air."},
     {"time", kTimeKeys, "Frames and integration steps."},
@@ -358,6 +432,8 @@ Scene parse_scene(const json& j, const std::filesystem::path& base_dir, const st
     read_keys(section, s.keys, scene);
     if (s.check) s.check(section, scene);
   }
+  if (!scene.groom.file.empty())
+    scene.groom.file = std::filesystem::absolute(base_dir / scene.groom.file).lexically_normal();
   check_outputs(top.child("outputs"), scene);
   return scene;
 }
@@ -385,6 +461,9 @@ json scene_to_json(const Scene& s, const std::filesystem::path& written_in) {
   if (!written_in.empty())
     out["package"] = s.package.lexically_relative(std::filesystem::absolute(written_in).lexically_normal()).string();
   for (const SectionTable& t : kSections) out[std::string(t.name)] = write_keys(t.keys, s);
+  if (!written_in.empty() && !s.groom.file.empty())
+    out["groom"]["file"] =
+        s.groom.file.lexically_relative(std::filesystem::absolute(written_in).lexically_normal()).string();
   return out;
 }
 

@@ -30,6 +30,9 @@ namespace hairlod {
 // parse_* returns nullopt for anything else. The kAll* arrays list every
 // value in declaration order (scene.cpp checks), e.g. for a bench to loop.
 enum class Representation { strands, clusters };
+// HairStyle (grow_skeletons.h) and RestShape (sim/physics/rest_shape.h) under the scene's names.
+inline constexpr HairStyle kAllHairStyles[] = {HairStyle::drape, HairStyle::combed};
+inline constexpr RestShape kAllRestShapes[] = {RestShape::geometric, RestShape::sag_free};
 enum class MotionPreset { none, shake, nod, turn };
 // The simulator's own enums (sim/physics/integrators.h, sim/physics/scalp_contact.h) under the scene's names.
 using ContactModel = ContactResponse;
@@ -105,10 +108,23 @@ struct CollisionSpec {
   bool operator==(const CollisionSpec&) const = default;
 };
 
+// Hair made elsewhere instead of grown (sim/scene/bind_groom.h).
+struct GroomSpec {
+  std::filesystem::path file;       // empty: grow the hair; absolute after parse_scene
+  std::string units;                // the groom's unit ("mm", ...); empty: its head's, from the package
+  double on_scalp_m = 0.003;        // GroomBinding's
+  double on_head_m = 0.01;
+  bool drop_off_scalp = false;
+  bool operator==(const GroomSpec&) const = default;
+};
+
 struct OutputsSpec {
   int frames_every = 1;                    // 1 .. 1e6: record every n-th frame
   std::vector<int> render_frames;          // frame indices (>= 0) to render as PNG
   std::array<int, 2> render_size_px{480, 480};  // width, height, each 16 .. 8192
+  bool hair_files = false;                 // every recorded frame as hair/frame_NNNN.hair (HAIR)
+  bool usda = false;                       // every recorded frame as a time sample of hair.usda
+  std::vector<std::string> render_views;   // also render the last frame from these sides: front, back, left, right
   bool operator==(const OutputsSpec&) const = default;
 };
 
@@ -147,6 +163,7 @@ struct RenderSpec {
 struct Scene {
   std::filesystem::path package;  // absolute: a scalp_tools preprocess output folder
   GrowParams hair;
+  GroomSpec groom;
   Representation representation = Representation::strands;
   HairPhysics physics;
   MotionSpec motion;

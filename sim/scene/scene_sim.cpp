@@ -1,6 +1,9 @@
 #include "sim/scene/scene_sim.h"
 
+#include "core/error.h"
 #include "core/stopwatch.h"
+#include "geometry/head_frame.h"
+#include "io/read_groom.h"
 #include "sim/physics/contact_passes.h"
 #include "sim/physics/scalp_contact.h"
 #include "sim/scene/grow_skeletons.h"
@@ -20,6 +23,22 @@ std::optional<BroadPhase> broad_phase(HairCollision h) {
   return std::nullopt;
 }
 
+// The groom bound to the package: in its head's frame and unit (or the scene's unit).
+std::unique_ptr<BoundGroom> bind_scene_groom(const Scene& sc, const Package& package) {
+  GroomBinding b;
+  b.head_from_file = head_from_file_of_package(sc.package);
+  if (!sc.groom.units.empty()) {
+    const Eigen::Matrix3d r = b.head_from_file / b.head_from_file.row(0).norm();  // the rotation alone
+    b.head_from_file = metres_per_unit(*parse_unit(sc.groom.units)) * r;
+  }
+  b.masses = sc.hair.masses;
+  b.strand_mass_kg = sc.hair.strand_mass_kg;
+  b.on_scalp_m = sc.groom.on_scalp_m, b.on_head_m = sc.groom.on_head_m;
+  b.drop_off_scalp = sc.groom.drop_off_scalp;
+  b.threads = scene_threads(sc);
+  return std::make_unique<BoundGroom>(bind_groom(read_groom(sc.groom.file), package, b));
+}
+
 }  // namespace
 
 SceneSim::SceneSim(const Scene& sc, const Package& package, PoseAt pose) : physics_(sc.physics) {
@@ -27,16 +46,33 @@ SceneSim::SceneSim(const Scene& sc, const Package& package, PoseAt pose) : physi
   GrowLayout layout;
   layout.skeletons_per_root = skeletons_per_segment(sc);
   layout.drape_centre = drape_centre(package.scalp);
-  s_ = grow_skeletons(package.roots, sc.hair, layout);
+  layout.whorl = crown_whorl(package.roots, layout.drape_centre);
+  if (!sc.groom.file.empty()) {
+    groom_ = bind_scene_groom(sc, package);
+    s_ = groom_->state;
+  } else {
+    s_ = grow_skeletons(package.roots, sc.hair, layout);
+  }
+  const bool styled = groom_ || sc.hair.style == HairStyle::combed;
+  if (styled && sc.integrator != Integrator::ftl)
+    throw Error(sc.package.string() + ": combed hair and grooms hold their shape with the ftl integrator only; set "
+                "\"integrator\": \"ftl\"");
   const TriMesh& surface = sc.collision.surface == CollisionSurface::head ? package.head : package.scalp;
   scalp_ = std::make_unique<ScalpContact>(surface, sc.collision.scalp, sc.shell);
   grow_s = seconds_since(t0);
 
-  // Settle on the still head at its starting pose.
   t0 = Clock::now();
   const Eigen::Isometry3d start = pose(0);
   for (auto& x : s_.x) x = start * x;
-  {
+  if (styled) {
+    // Outside the collider at rest length from the roots, then the rest shape taken there.
+    const ScalpContact outside(surface, sc.collision.scalp == ScalpMethod::none ? ScalpMethod::swept : sc.collision.scalp,
+                               sc.shell);
+    StepInputs in;
+    in.scalp = &outside, in.pose0 = in.pose1 = start, in.threads = scene_threads(sc);
+    restore_lengths_outside(s_, in);
+    set_rest_shape(s_, physics_, start, sc.hair.rest_shape);
+  } else {  // settle on the still head at its starting pose
     const ScalpContact settle_scalp(surface, sc.collision.scalp == ScalpMethod::none ? ScalpMethod::swept : sc.collision.scalp,
                                     sc.shell);
     HairPhysics damped = physics_;
@@ -59,7 +95,7 @@ SceneSim::SceneSim(const Scene& sc, const Package& package, PoseAt pose) : physi
     }
     Stepper(settle, [start](double) { return start; }).frame(s_);
     for (auto& v : s_.v) v.setZero();
-  }
+  }  // not styled
   settle_s = seconds_since(t0);
 
   StepperSetup run;

@@ -24,6 +24,12 @@ void append_list(std::string& out, const List& items, Each&& each) {
   out += ']';
 }
 
+std::string show_number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
 }  // namespace
 
 UsdaCurvesWriter::UsdaCurvesWriter(const std::filesystem::path& path, const UsdaCurves& c)
@@ -32,12 +38,13 @@ UsdaCurvesWriter::UsdaCurvesWriter(const std::filesystem::path& path, const Usda
     if (n < 2) fail(path, "a USD linear curve needs 2 points or more, not " + std::to_string(n));
     points_ += size_t(n);
   }
-  if (c.widths_m.size() != points_ || c.root_uv.size() != c.points_per_strand.size() || c.frames < 1)
-    fail(path, "USD curves: widths, root UVs or frames do not match the strands");
+  if (c.widths_m.size() != points_ || c.root_uv.size() != c.points_per_strand.size() || c.end_time_code < 0 ||
+      !(c.time_codes_per_s > 0))
+    fail(path, "USD curves: widths, root UVs or time codes do not match the strands");
   std::string out =
       "#usda 1.0\n(\n    defaultPrim = \"hair\"\n    metersPerUnit = 1\n    upAxis = \"Y\"\n"
       "    startTimeCode = 0\n    endTimeCode = " +
-      std::to_string(c.frames - 1) + "\n    timeCodesPerSecond = " + std::to_string(c.frames_per_s) +
+      std::to_string(c.end_time_code) + "\n    timeCodesPerSecond = " + show_number(c.time_codes_per_s) +
       "\n    doc = \"hairlod simulated hair\"\n)\n\n"
       "def BasisCurves \"hair\"\n{\n    uniform token type = \"linear\"\n    uniform token wrap = \"nonperiodic\"\n"
       "    int[] curveVertexCounts = ";
@@ -52,11 +59,13 @@ UsdaCurvesWriter::UsdaCurvesWriter(const std::filesystem::path& path, const Usda
   file_.write(out);
 }
 
-void UsdaCurvesWriter::add_frame(const std::vector<Eigen::Vector3f>& points) {
-  if (points.size() != points_ || written_ >= curves_.frames)
-    fail(path_, "USD frame " + std::to_string(written_) + ": " + std::to_string(points.size()) + " points, " +
-                    std::to_string(points_) + " expected, " + std::to_string(curves_.frames) + " frames in all");
-  std::string out = "        " + std::to_string(written_++) + ": ";
+void UsdaCurvesWriter::add_frame(int time_code, const std::vector<Eigen::Vector3f>& points) {
+  if (points.size() != points_ || time_code <= last_code_ || time_code > curves_.end_time_code)
+    fail(path_, "USD time code " + std::to_string(time_code) + ": " + std::to_string(points.size()) + " points (" +
+                    std::to_string(points_) + " expected), after " + std::to_string(last_code_) + ", up to " +
+                    std::to_string(curves_.end_time_code));
+  last_code_ = time_code, ++written_;
+  std::string out = "        " + std::to_string(time_code) + ": ";
   out.reserve(points.size() * 36 + 16);
   append_list(out, points, [&](const Eigen::Vector3f& p) {
     out += '(', append(out, p.x()), out += ", ", append(out, p.y()), out += ", ", append(out, p.z()), out += ')';
@@ -66,8 +75,7 @@ void UsdaCurvesWriter::add_frame(const std::vector<Eigen::Vector3f>& points) {
 }
 
 void UsdaCurvesWriter::finish() {
-  if (written_ != curves_.frames)
-    fail(path_, "USD stage finished after " + std::to_string(written_) + " of " + std::to_string(curves_.frames) + " frames");
+  if (written_ == 0) fail(path_, "USD stage finished with no frame");
   file_.write("    }\n}\n");
   file_.commit();
 }

@@ -18,16 +18,17 @@ struct UsdaCurves {
   std::vector<int> points_per_strand;
   std::vector<float> widths_m;              // one per point
   std::vector<Eigen::Vector2f> root_uv;     // one per strand
-  int frames = 1;                           // time codes 0 .. frames - 1
-  double frames_per_s = 30;
+  int end_time_code = 0;                    // the stage's time codes run from 0 to this (frame indices)
+  double time_codes_per_s = 30;             // 1 / the frame's length
 };
 
 class UsdaCurvesWriter {
  public:
   // Throws Error naming the path when it cannot be written or the sizes disagree.
   UsdaCurvesWriter(const std::filesystem::path& path, const UsdaCurves& curves);
-  // The next frame's points (all strands, in order); exactly `frames` calls, then finish().
-  void add_frame(const std::vector<Eigen::Vector3f>& points);
+  // One frame's points (all strands, in order) at a time code after the last
+  // one given and at most end_time_code; then finish().
+  void add_frame(int time_code, const std::vector<Eigen::Vector3f>& points);
   // Closes the stage and renames it into place (a writer never finished leaves no file).
   void finish();
 
@@ -35,7 +36,7 @@ class UsdaCurvesWriter {
   std::filesystem::path path_;
   UsdaCurves curves_;
   size_t points_ = 0;
-  int written_ = 0;
+  int written_ = 0, last_code_ = -1;
   AtomicFile file_;
 };
 
