@@ -60,6 +60,7 @@ target_link_libraries(hairlod_studies PUBLIC hairlod_lod hairlod_scene hairlod_p
 
 add_library(hairlod_sim_cli STATIC
   cli/bullet_command.cpp
+  cli/groom_command.cpp
   cli/guides_command.cpp
   cli/hair_export.cpp
   cli/plan_command.cpp

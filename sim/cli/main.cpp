@@ -6,6 +6,7 @@
 #include "cli/run_cli.h"
 #include "core/version.h"
 #include "sim/cli/bullet_command.h"
+#include "sim/cli/groom_command.h"
 #include "sim/cli/guides_command.h"
 #include "sim/cli/plan_command.h"
 #include "sim/cli/run_command.h"
@@ -32,6 +33,7 @@ int main(int argc, char** argv) {
   hairlod::add_scene_format_command(app);
   hairlod::add_plan_command(app);
   hairlod::add_guides_command(app);
+  hairlod::add_groom_command(app);
   hairlod::add_view_command(app);
   CLI::App* bench = app.add_subcommand("bench", "Benchmarks: the paper's Table 1, integrator stability, a full head at scale, Bullet as a peer");
   bench->require_subcommand(1);

@@ -276,3 +276,55 @@ set_tests_properties(cli.batch.first_run cli.batch.resumed cli.batch.other_optio
                      PROPERTIES FIXTURES_REQUIRED bad_inputs RESOURCE_LOCK batch_packages)
 set_tests_properties(cli.batch.resumed PROPERTIES DEPENDS cli.batch.first_run)
 set_tests_properties(cli.batch.other_options_rerun PROPERTIES DEPENDS cli.batch.resumed)
+
+# Grooms: the bangs head's package, a groom's binding report, a head turn
+# exported as HAIR files and a USD stage that an outside reader (written from
+# the formats' specs) finds equal to frames.bin bit for bit, and every bad
+# groom refused in one line with exit 2 (under a 2 GiB address-space cap: a
+# 10^9-strand header allocates nothing of its size).
+cli_test(groom.bangs_package 0 "wrote the package" 60 ${SCALP} preprocess --input ${BANGS} --out ${PKG}/bangs)
+set_tests_properties(cli.groom.bangs_package PROPERTIES FIXTURES_SETUP bangs_package)
+set(BANGS_GROOM ${HAIRLOD_ASSETS_DEFAULT}/grooms/Bangs_100.hair)
+cli_test(groom.report 0 "roots: [0-9]+ on the scalp.*[0-9]+ on the head.*[0-9]+ off.*100 kept" 20
+         ${HAIRSIM} groom --package ${PKG}/bangs --groom ${BANGS_GROOM})
+cli_test(groom.report_usc 0 "roots: [0-9]+ on the scalp.*100 kept" 20
+         ${HAIRSIM} groom --package ${PKG}/bangs --groom ${PKG}/bad_grooms/good.data)
+cli_test(groom.wrong_units 2 "off the head.*units" 20
+         ${HAIRSIM} groom --package ${PKG}/bangs --groom ${BANGS_GROOM} --units m)
+set_tests_properties(cli.groom.report cli.groom.wrong_units PROPERTIES FIXTURES_REQUIRED bangs_package)
+foreach(scene bangs_turn bad_groom)
+  configure_file(${CMAKE_CURRENT_SOURCE_DIR}/cli/scenes/${scene}.json.in ${PKG}/scenes/${scene}.json @ONLY)
+endforeach()
+cli_test(groom.turn_exported 0 "groom: 100 strands in the file.*exported 7 HAIR files and hair.usda" 60
+         ${HAIRSIM} run --scene ${PKG}/scenes/bangs_turn.json --out ${PKG}/bangs_turn)
+set_tests_properties(cli.groom.turn_exported PROPERTIES FIXTURES_REQUIRED bangs_package FIXTURES_SETUP bangs_turn)
+add_test(NAME cli.groom.export_read_from_the_specs
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_groom_export.py ${PKG}/bangs_turn)
+set_tests_properties(cli.groom.export_read_from_the_specs PROPERTIES FIXTURES_REQUIRED bangs_turn
+                     PASS_REGULAR_EXPRESSION "ok: 7 HAIR files and 7 USD time samples")
+add_test(NAME cli.make_bad_grooms COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/make_bad_grooms.py ${PKG}/bad_grooms ${BANGS_GROOM})
+set_tests_properties(cli.make_bad_grooms PROPERTIES FIXTURES_SETUP bad_grooms)
+set_tests_properties(cli.groom.report_usc PROPERTIES FIXTURES_REQUIRED "bangs_package;bad_grooms")
+foreach(case
+    "truncated.hair=truncated"
+    "trailing.hair=trailing bytes"
+    "nan.hair=not finite"
+    "zero_strands.hair=0 strands"
+    "billion.hair=1000000000 strands"
+    "truncated.data=truncated"
+    "trailing.data=after its last strand"
+    "nan.data=not finite"
+    "zero_strands.data=0 strands"
+    "billion.data=1000000000 strands, more than"
+    "not_a_groom.ply=not a groom format")
+  string(REPLACE "=" ";" pair "${case}")
+  list(GET pair 0 file)
+  list(GET pair 1 message)
+  cli_test(bad_groom.${file} 2 "${file}: .*${message}" 5
+           sh -c "ulimit -v 2097152 && exec ${HAIRSIM} groom --package ${PKG}/bangs --groom ${PKG}/bad_grooms/${file}")
+  set_tests_properties(cli.bad_groom.${file} PROPERTIES FIXTURES_REQUIRED "bangs_package;bad_grooms")
+endforeach()
+cli_test(bad_groom.in_a_scene 2 "truncated.hair: .*truncated" 20
+         ${HAIRSIM} run --scene ${PKG}/scenes/bad_groom.json --out ${PKG}/bad_groom_run)
+set_tests_properties(cli.bad_groom.in_a_scene PROPERTIES FIXTURES_REQUIRED "bangs_package;bad_grooms"
+                     ENVIRONMENT "EXPECT_ABSENT=${PKG}/bad_groom_run/frames.json")
