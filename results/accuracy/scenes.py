@@ -1,6 +1,7 @@
 """The three scenes of issue 19 and their variants, written into build/accuracy/.
 
-  demo        make demo's scene (assets/scenes/demo_shake.json): 300 strands, shake 40 deg at 1.5 Hz
+  demo        make demo's scene (assets/scenes/demo_shake.json) with the drape it had then: 300 strands,
+              shake 40 deg at 1.5 Hz
   table1      Table 1's fast row as a scene: 100 strands x 80 masses on the 104-triangle scalp, collision
               with the scalp only (the paper's), one substep, the gentle shake (20 deg at 1 Hz)
   violent     the scan's package, 1000 strands x 80 masses, shake 60 deg at 3 Hz, the whole head
@@ -16,6 +17,9 @@ def scenes(top):
     """The scenes by name, with packages named relative to build/<study>/."""
     demo = json.load(open(os.path.join(top, "assets/scenes/demo_shake.json")))
     demo["package"] = "../demo/package"
+    # As it was when this study ran (issue 19): the paper's drape, before the default became combed (issue 16).
+    demo["hair"]["style"] = "drape"
+    demo["outputs"].pop("render_views", None)
     common = {"integrator": "ftl", "forces": {"contact": "projection", "coulomb_mu": 0.3}}
     hair = {"strands": 100, "masses": 80, "length_m": 0.25, "strand_mass_kg": 0.001, "stiffness_n_per_m": 500}
     table1 = dict(common, package="../table1/package", hair=hair,

@@ -49,6 +49,9 @@ struct HairPhysics {
   // The shape force (sim/physics/rest_shape.h), on states with shape_head:
   // F_i = k_shape (x_parent + R shape_head_i - x_i), R the head's rotation (integrators.h, ftl).
   double shape_stiffness_n_per_m = 0.1;
+  // Its damping, c (v_parent - v_i) with c = 2 ratio sqrt(k_shape m): a
+  // fraction of the critical damping of one mass on its shape spring.
+  double shape_damping_ratio = 1.0;
   bool operator==(const HairPhysics&) const = default;
 };
 

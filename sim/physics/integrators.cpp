@@ -224,15 +224,18 @@ int ftl_strands(HairState& s, const StepInputs& in, StepScratch& w, const int* s
     return len > 0 ? Vec3(s.x[i - 1] + s.rest(i) * d / len) : Vec3(s.x[i - 1] + s.rest(i) * Vec3(0, -1, 0));
   };
   const bool collide = in.scalp && in.response == ContactResponse::projection;
-  // The shape force, by backward Euler on the mass itself beside its placed parent.
+  // The shape force and its damping, by backward Euler on the mass itself beside its placed parent.
   const bool shaped = !s.shape_head.empty() && p.shape_stiffness_n_per_m > 0;
   const double a = p.shape_stiffness_n_per_m * dt * dt / s.mass_kg;
+  const double b = 2 * p.shape_damping_ratio * std::sqrt(p.shape_stiffness_n_per_m * s.mass_kg) * dt / s.mass_kg;
   const Eigen::Matrix3d world_from_head = in.pose1.linear();
   int contacts = 0;
   for (size_t m = 1; m < n; ++m)
     for (int j = 0; j < count; ++j) {
       const size_t i = size_t(strand[j]) * n + m;
-      if (shaped) predicted[i] = (predicted[i] + a * (s.x[i - 1] + world_from_head * s.shape_head[i])) / (1 + a);
+      if (shaped)
+        predicted[i] = (predicted[i] + a * (s.x[i - 1] + world_from_head * s.shape_head[i]) +
+                        b * (w.x_prev[i] + s.x[i - 1] - w.x_prev[i - 1])) / (1 + a + b);
       s.x[i] = restore(i);
       // A mass whose whole move, from where it was to where the length puts
       // it, meets no scalp stays outside (its move is one query). Otherwise

@@ -28,7 +28,11 @@
 //                   on the parent's frame carried by the head). Taken by
 //                   backward Euler on x_i beside the parent already placed:
 //                   p_i <- (p_i + a (x_{i-1} + R o_i)) / (1 + a), a = k_s dt^2 / m,
-//                   stable for any k_s. It acts on i alone (not in total_energy).
+//                   stable for any k_s; with its damping c (v_{i-1} - v_i),
+//                   c = 2 ratio sqrt(k_s m), implicit too: b = c dt / m,
+//                   p_i <- (p_i + a (x_{i-1} + R o_i) + b (x_i + dx_{i-1})) / (1 + a + b),
+//                   dx_{i-1} the parent's move this step (a style at rest
+//                   stays at rest). It acts on i alone (not in total_energy).
 #include <string>
 #include <vector>
 

@@ -107,4 +107,5 @@ def main():
           % (checked, len(samples), strands, masses))
 
 
-main()
+if __name__ == "__main__":
+    main()
