@@ -6,7 +6,6 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
-#include "geometry/head_frame.h"
 #include "io/read_groom.h"
 #include "sim/scene/bind_groom.h"
 
@@ -31,12 +30,7 @@ void report(const GroomOptions& o) {
   const HairStrands groom = read_groom(o.groom);
   const Package package = read_package(o.package);
   GroomBinding b;
-  b.head_from_file = head_from_file_of_package(o.package);
-  if (!o.units.empty()) {
-    const auto unit = parse_unit(o.units);
-    if (!unit) throw Error("--units '" + o.units + "': not a unit (m, cm, mm, in, ...)");
-    b.head_from_file = metres_per_unit(*unit) * (b.head_from_file / b.head_from_file.row(0).norm());
-  }
+  b.head_from_file = head_from_file_of_package(o.package, o.units);
   b.masses = o.masses, b.on_scalp_m = 1e-3 * o.on_scalp_mm, b.on_head_m = 1e-3 * o.on_head_mm;
   b.drop_off_scalp = o.drop_off_scalp;
   const BoundGroom g = bind_groom(groom, package, b);

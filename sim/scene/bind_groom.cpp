@@ -4,11 +4,13 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
 #include "core/parallel_for.h"
 #include "geometry/closest_on_triangle.h"
+#include "geometry/head_frame.h"
 
 namespace hairlod {
 namespace {
@@ -143,7 +145,10 @@ BoundGroom bind_groom(const HairStrands& g, const Package& package, const GroomB
   return out;
 }
 
-Eigen::Matrix3d head_from_file_of_package(const std::filesystem::path& dir) {
+Eigen::Matrix3d head_from_file_of_package(const std::filesystem::path& dir, const std::string& units) {
+  std::optional<LengthUnit> unit;
+  if (!units.empty() && !(unit = parse_unit(units)))
+    throw Error("groom units '" + units + "': not a unit (m, cm, mm, in, ...)");
   const auto file = dir / "manifest.json";
   std::ifstream in(file);
   if (!in) fail(file, "cannot open the package's manifest (needed to put a groom in its head's frame)");
@@ -154,7 +159,9 @@ Eigen::Matrix3d head_from_file_of_package(const std::filesystem::path& dir) {
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) r(i, j) = rows.at(size_t(i)).at(size_t(j)).get<double>();
     if (!(r.allFinite() && std::abs(r.determinant()) > 0)) throw std::runtime_error("a singular frame.head_from_file");
-    return r;
+    return unit ? Eigen::Matrix3d(metres_per_unit(*unit) / r.row(0).norm() * r) : r;
+  } catch (const Error&) {
+    throw;
   } catch (const std::exception& e) {
     fail(file, std::string("no frame.head_from_file to put a groom in its head's frame (") +
                    e.what() + ")");

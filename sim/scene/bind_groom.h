@@ -46,7 +46,9 @@ BoundGroom bind_groom(const HairStrands& groom, const Package& package, const Gr
 
 // The head frame's rotation times the unit's metres, from a package's
 // manifest.json (frame.head_from_file, its top-left 3 x 3: the transform its
-// head was imported with). Throws Error naming the file when it has none.
-Eigen::Matrix3d head_from_file_of_package(const std::filesystem::path& package_dir);
+// head was imported with), with the unit replaced by `units` when given (a
+// groom in another unit than its head). Throws Error naming the file when it
+// has none, or the unit when it is not one.
+Eigen::Matrix3d head_from_file_of_package(const std::filesystem::path& package_dir, const std::string& units = "");
 
 }  // namespace hairlod

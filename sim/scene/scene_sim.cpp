@@ -2,7 +2,6 @@
 
 #include "core/error.h"
 #include "core/stopwatch.h"
-#include "geometry/head_frame.h"
 #include "io/read_groom.h"
 #include "sim/physics/contact_passes.h"
 #include "sim/physics/scalp_contact.h"
@@ -25,12 +24,11 @@ std::optional<BroadPhase> broad_phase(HairCollision h) {
 
 // The groom bound to the package: in its head's frame and unit (or the scene's unit).
 std::unique_ptr<BoundGroom> bind_scene_groom(const Scene& sc, const Package& package) {
+  if (sc.representation != Representation::strands)
+    throw Error(sc.groom.file.string() + ": a groom is simulated as strands (one skeleton per strand); set "
+                "\"representation\": \"strands\"");
   GroomBinding b;
-  b.head_from_file = head_from_file_of_package(sc.package);
-  if (!sc.groom.units.empty()) {
-    const Eigen::Matrix3d r = b.head_from_file / b.head_from_file.row(0).norm();  // the rotation alone
-    b.head_from_file = metres_per_unit(*parse_unit(sc.groom.units)) * r;
-  }
+  b.head_from_file = head_from_file_of_package(sc.package, sc.groom.units);
   b.masses = sc.hair.masses;
   b.strand_mass_kg = sc.hair.strand_mass_kg;
   b.on_scalp_m = sc.groom.on_scalp_m, b.on_head_m = sc.groom.on_head_m;
