@@ -64,7 +64,8 @@ class RadialScalp {
 // grow_skeletons.h says: the masses' positions.
 std::vector<Eigen::Vector3d> combed_strand(const Eigen::Vector3d& root, const Eigen::Vector3d& normal,
                                            const RadialScalp& scalp, const CombField& field, const GrowParams& p,
-                                           double rest) {
+                                           const HairRegion& look) {
+  const double rest = look.length_m / (p.masses - 1);
   std::vector<Eigen::Vector3d> x(size_t(p.masses)), across(size_t(p.masses));
   Eigen::Vector3d at = root;
   bool hanging = false;
@@ -79,12 +80,22 @@ std::vector<Eigen::Vector3d> combed_strand(const Eigen::Vector3d& root, const Ei
     const Eigen::Vector3d next = scalp.outside(at + rest * d, lift);
     at = at + rest * (next - at).normalized();
   }
-  if (p.curl_amplitude_m > 0)
+  if (look.curl_amplitude_m > 0)
     for (int m = 1; m < p.masses; ++m) {
       const double s = m * rest, ramp = std::min(1.0, s / 0.03);
-      x[size_t(m)] += p.curl_amplitude_m * ramp * std::sin(2 * M_PI * s / p.curl_period_m) * across[size_t(m)];
+      x[size_t(m)] += look.curl_amplitude_m * ramp * std::sin(2 * M_PI * s / look.curl_period_m) * across[size_t(m)];
     }
   return x;
+}
+
+// The length and wave of the hair at `root`: its region's, else the hair's own.
+HairRegion look_at(const GrowParams& p, const Eigen::Vector3d& root, const Eigen::Vector3d& centre) {
+  const double azimuth = std::atan2(root.x() - centre.x(), root.z() - centre.z()) * 180 / M_PI;
+  for (const HairRegion& r : p.regions)
+    if (r.from_deg <= r.to_deg ? (azimuth >= r.from_deg && azimuth < r.to_deg)
+                               : (azimuth >= r.from_deg || azimuth < r.to_deg))
+      return r;
+  return {-180, 180, p.length_m, p.curl_amplitude_m, p.curl_period_m};
 }
 
 }  // namespace
@@ -119,7 +130,9 @@ HairState grow_skeletons(const PackageRoots& roots, const GrowParams& p, const G
   const RadialScalp scalp(roots, layout.drape_centre);
   const CombField field{layout.drape_centre, layout.whorl, p.parting_x_m};
   const bool combed = p.style == HairStyle::combed;
-  if (combed && p.curl_amplitude_m > 0) s.link_rest_m.reserve(size_t(p.strands) * size_t(p.masses));
+  // Rest lengths per segment where strands differ or wave.
+  const bool per_segment = combed && (p.curl_amplitude_m > 0 || !p.regions.empty());
+  if (per_segment) s.link_rest_m.reserve(size_t(p.strands) * size_t(p.masses));
   for (int r : order) {
     const Eigen::Vector3d n = roots.normal[size_t(r)];
     Eigen::Vector3d t = down - down.dot(n) * n;  // steepest descent on the scalp
@@ -133,11 +146,12 @@ HairState grow_skeletons(const PackageRoots& roots, const GrowParams& p, const G
       s.root_head.push_back(root);
       s.normal_head.push_back(n);
       if (combed) {
-        const std::vector<Eigen::Vector3d> x = combed_strand(root, n, scalp, field, p, s.rest_length_m);
+        const std::vector<Eigen::Vector3d> x =
+            combed_strand(root, n, scalp, field, p, look_at(p, root, layout.drape_centre));
         for (int m = 0; m < p.masses; ++m) {
           s.x.push_back(x[size_t(m)]);
           s.v.push_back(Eigen::Vector3d::Zero());
-          if (p.curl_amplitude_m > 0) s.link_rest_m.push_back(m ? (x[size_t(m)] - x[size_t(m) - 1]).norm() : 0.0);
+          if (per_segment) s.link_rest_m.push_back(m ? (x[size_t(m)] - x[size_t(m) - 1]).norm() : 0.0);
         }
         continue;
       }

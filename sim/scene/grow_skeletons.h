@@ -15,7 +15,8 @@
 // equator, then hangs; each mass 2 mm outside the scalp at the root, rising
 // to 10 mm at the tip (the hair from the front lies over the hair behind it).
 // A wave of curl_amplitude_m and curl_period_m along the strand, across its
-// way and along the head, starts over its first 3 cm. Its rest lengths are
+// way and along the head, starts over its first 3 cm. Length and wave can be
+// set per region of the scalp (HairRegion). Its rest lengths are
 // the grown curve's; the simulator holds the shape with the shape force from
 // its rest shape (sim/physics/rest_shape.h) and does not settle it.
 #include <cstdint>
@@ -27,6 +28,16 @@
 namespace hairlod {
 
 enum class HairStyle { drape, combed };
+
+// Combed hair: a region of the scalp by the root's azimuth about the drape
+// centre's vertical (0 the front, +90 the head's left (+X), +-180 the back),
+// from_deg to to_deg (through the back when from_deg > to_deg), with its own
+// length and wave.
+struct HairRegion {
+  double from_deg = -180, to_deg = 180;
+  double length_m = 0.25, curl_amplitude_m = 0, curl_period_m = 0.04;
+  bool operator==(const HairRegion&) const = default;
+};
 
 // The hair's own parameters (the scene's "hair" keys).
 struct GrowParams {
@@ -40,6 +51,9 @@ struct GrowParams {
   double curl_amplitude_m = 0;    // combed: the wave's amplitude (0: straight)
   double curl_period_m = 0.04;    // combed: its period along the strand
   RestShape rest_shape = RestShape::sag_free;  // combed hair and grooms: the shape force's rest
+  // combed: the first region holding a root's azimuth sets its length and
+  // wave; elsewhere length_m and curl_* above.
+  std::vector<HairRegion> regions;
   bool operator==(const GrowParams&) const = default;
 };
 

@@ -108,7 +108,7 @@ const Key<CameraKey> kCameraKeys[] = {
     key<&CameraKey::target_m>("target_m", "m", kAnyFinite, "the point it looks at, world frame"),
 };
 
-// A list of objects, each read with `keys` and checked by `check`, sorted strictly by t_s.
+// A list of objects, each read with `keys` and checked by `check`, sorted strictly by t_s when they have one.
 template <class Item, std::size_t N>
 std::vector<Item> read_list(const Reader& r, const std::string& name, const Key<Item> (&keys)[N],
                             const std::string& empty_message, const std::string& what,
@@ -123,9 +123,10 @@ std::vector<Item> read_list(const Reader& r, const std::string& name, const Key<
     Item x;
     read_keys<Item>(item, keys, x);
     if (check) check(item, x);
-    if (!out.empty() && x.t_s <= out.back().t_s)
-      item.error(key_quoted(item.full("t_s")) + " = " + show(x.t_s) + " must be after the previous " + what + "'s " +
-                 show(out.back().t_s) + ": " + what + "s are sorted strictly by t_s");
+    if constexpr (requires { x.t_s; })
+      if (!out.empty() && x.t_s <= out.back().t_s)
+        item.error(key_quoted(item.full("t_s")) + " = " + show(x.t_s) + " must be after the previous " + what +
+                   "'s " + show(out.back().t_s) + ": " + what + "s are sorted strictly by t_s");
     out.push_back(x);
   }
   return out;
@@ -183,6 +184,19 @@ const Key<Scene> kTopKeys[] = {
                          "whichever is measured faster; the frames do not depend on it"),
 };
 
+const Key<HairRegion> kRegionKeys[] = {
+    key<&HairRegion::from_deg>("from_deg", "deg", closed(-180, 180),
+                               "the region's first azimuth about the head's vertical (0 front, +90 its left, +-180 back)"),
+    key<&HairRegion::to_deg>("to_deg", "deg", closed(-180, 180), "its last (through the back when less than from_deg)"),
+    key<&HairRegion::length_m>("length_m", "m", kPositive, "the strands' length there"),
+    key<&HairRegion::curl_amplitude_m>("curl_amplitude_m", "m", kNonNegative, "their wave's amplitude"),
+    key<&HairRegion::curl_period_m>("curl_period_m", "m", kPositive, "its period"),
+};
+
+void read_regions(const Reader& r, const std::string& name, Scene& s) {
+  s.hair.regions = read_list(r, name, kRegionKeys, "needs at least one region (or leave it out)", "region");
+}
+
 const Key<Scene> kHairKeys[] = {
     key<&Scene::hair, &GrowParams::strands>("strands", "", closed(1, 1e6),
                                             "base skeletons, one per root of a seeded shuffle of the package's"),
@@ -209,9 +223,17 @@ const Key<Scene> kHairKeys[] = {
         "rest_shape", kRestShapeNames,
         "combed hair and grooms: the shape force's rest, geometric (the style; it sags) or sag_free (solved so "
         "the style is at rest under gravity: sim/physics/rest_shape.h)"),
+    custom<Scene>("regions", "list of regions (below)",
+                  "combed: regions of the scalp by the root's azimuth with their own length and wave; the first "
+                  "holding a root applies, the keys above elsewhere",
+                  read_regions, [](const Scene& s) { return list_json(s.hair.regions, kRegionKeys); },
+                  [](const Scene& s) { return !s.hair.regions.empty(); }),
     key<&Scene::physics, &HairPhysics::shape_stiffness_n_per_m>(
         "shape_stiffness_n_per_m", "N/m", kNonNegative,
         "combed hair and grooms (ftl only): the zero-length spring to each mass's place in the style"),
+    key<&Scene::physics, &HairPhysics::shape_damping_ratio>(
+        "shape_damping_ratio", "", kNonNegative,
+        "its damping, as a fraction of the critical damping of one mass on its shape spring"),
 };
 
 // The groom's file: a path relative to the scene's folder, as the package's.
@@ -482,6 +504,7 @@ std::string scene_format_markdown() {
            document_keys(t.keys, defaults);
   out += "\n## motion.keyframes[i]\n\n" + std::string(kTableHead) + document_keys<Keyframe>(kKeyframeKeys, Keyframe{});
   out += "\n## render.camera[i]\n\n" + std::string(kTableHead) + document_keys<CameraKey>(kCameraKeys, CameraKey{});
+  out += "\n## hair.regions[i]\n\n" + std::string(kTableHead) + document_keys<HairRegion>(kRegionKeys, HairRegion{});
   return out;
 }
 

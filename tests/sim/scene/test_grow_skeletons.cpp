@@ -55,3 +55,41 @@ TEST(GrowSkeletons, SeedsBelowTwoToTheThirtyTwoKeepTheirStreams) {
     for (size_t k = 0; k < 20; ++k) EXPECT_EQ(got[k], roots.position[size_t(order[k])]) << seed;
   }
 }
+
+// Combed hair with regions: every strand takes its region's length (the
+// centreline's, segment by segment) and wave by its root's azimuth; the back
+// region runs through +-180 degrees. A wave lengthens the curve.
+TEST(GrowSkeletons, CombedRegionsSetEachStrandsLengthAndWaveByAzimuth) {
+  GrowParams g;
+  g.strands = 200, g.masses = 20, g.style = HairStyle::combed, g.length_m = 0.15;
+  g.regions = {{120, -120, 0.30, 0.0, 0.04}, {-30, 30, 0.10, 0.005, 0.03}};
+  GrowLayout layout;
+  layout.whorl = Eigen::Vector3d(0, 0.075, -0.066);
+  const HairState s = grow_skeletons(cap_roots(), g, layout);
+  ASSERT_EQ(s.link_rest_m.size(), s.x.size());
+  int back = 0, front = 0, other = 0;
+  for (int k = 0; k < s.strands(); ++k) {
+    const Eigen::Vector3d r = s.root_head[size_t(k)];
+    const double azimuth = std::atan2(r.x(), r.z()) * 180 / M_PI;
+    double length = 0;
+    for (int m = 1; m < g.masses; ++m) {
+      const size_t i = size_t(k * g.masses + m);
+      EXPECT_NEAR(s.rest(i), (s.x[i] - s.x[i - 1]).norm(), 1e-15);
+      length += s.rest(i);
+    }
+    if (std::abs(azimuth) >= 120) {
+      ++back;
+      EXPECT_NEAR(length, 0.30, 1e-9) << azimuth;
+    } else if (std::abs(azimuth) < 30) {
+      ++front;
+      EXPECT_GT(length, 0.10 * 1.01) << azimuth;  // the wave adds length
+      EXPECT_LT(length, 0.15) << azimuth;
+    } else {
+      ++other;
+      EXPECT_NEAR(length, 0.15, 1e-9) << azimuth;
+    }
+  }
+  EXPECT_GT(back, 10);
+  EXPECT_GT(front, 10);
+  EXPECT_GT(other, 10);
+}

@@ -43,6 +43,13 @@ Scene unusual_scene() {
   s.render = {LevelChoice::by_width, {0.75, 2.5, 30.0, 6.5, 0.2}, false, 45.0,
               {{0.0, {0.1, 0.2, 0.9}, {0, 0, 0}}, {1.5, {2, 1, 6}, {0, -0.05, 0}}}};
   s.threads = 3;
+  // The keys of issue 16: a combed style with regions, a groom, the exports.
+  s.hair.style = HairStyle::combed, s.hair.parting_x_m = -0.02, s.hair.curl_amplitude_m = 0.003;
+  s.hair.curl_period_m = 0.05, s.hair.rest_shape = RestShape::geometric;
+  s.hair.regions = {{120, -120, 0.3, 0.004, 0.06}, {-30, 30, 0.1, 0, 0.04}};
+  s.physics.shape_stiffness_n_per_m = 0.25, s.physics.shape_damping_ratio = 0.5;
+  s.groom = {"/data/bangs.hair", "mm", 0.004, 0.02, true};
+  s.outputs.hair_files = true, s.outputs.usda = true, s.outputs.render_views = {"front", "left"};
   return s;
 }
 
