@@ -9,9 +9,12 @@
 
 #include "core/error.h"
 #include "geometry/closest_on_triangle.h"
+#include "io/import_mesh.h"
 #include "io/read_groom.h"
+#include "io/write_obj.h"
 #include "scalp_tools/package.h"
 #include "sim/scene/bind_groom.h"
+#include "io/write_hair.h"
 #include "sim/scene/run_scene.h"
 #include "support/test_paths.h"
 
@@ -132,6 +135,51 @@ TEST(Groom, AGroomInAnotherUnitIsBroughtInByItsUnitOrRefusedNamingTheFix) {
 // The measure: a groom left at rest for 3 s moves its points by at
 // most 1 mm median and 5 mm max with the sag-free start; without it (the
 // style as the shape force's rest) it sags, for comparison.
+// As a user's files may come: the head and its groom turned by an arbitrary
+// rotation and written in centimetres (an OBJ, a HAIR file). Preprocessed
+// with the automatic frame and unit, the package brings the groom onto its
+// head as the original does: the same roots on the scalp (within 2) and every
+// bound root within 3 mm of where the original's went, in the head frame.
+TEST(Groom, ATurnedGroomInCentimetresLandsOnItsTurnedHeadAsTheOriginal) {
+  ASSERT_TRUE(test::have(test::bangs_head()));
+  ASSERT_TRUE(test::have(test::bangs_groom()));
+  const Eigen::Matrix3d turn =
+      (Eigen::AngleAxisd(0.9, Eigen::Vector3d(1, 2, 3).normalized()) * Eigen::AngleAxisd(2.2, Eigen::Vector3d::UnitY()))
+          .toRotationMatrix();
+  ImportRequest raw;  // the file's own axes, in metres
+  raw.path = test::bangs_head(), raw.frame_source = FrameSource::matrix, raw.units = LengthUnit::mm;
+  TriMesh head = import_mesh(raw).mesh;
+  for (auto& v : head.vertices) v = 100.0 * (turn * v);  // turned, in cm
+  const auto dir = test::temp_dir("groom_turned");
+  write_obj(head, dir / "bangs_turned_cm.obj");
+  HairStrands groom = read_groom(test::bangs_groom());
+  std::vector<int> counts;
+  std::vector<Eigen::Vector3f> points;
+  for (size_t k = 0; k < groom.size(); ++k) counts.push_back(groom.count(k));
+  for (const auto& p : groom.points) points.push_back((0.1 * (turn * p)).cast<float>());  // mm -> cm, turned
+  write_hair(dir / "bangs_turned_cm.hair", counts, points, "turned, cm");
+
+  PreprocessRequest req;
+  req.import.path = dir / "bangs_turned_cm.obj";
+  const PreprocessResult r = preprocess(req);
+  ASSERT_EQ(r.imported.report.units, LengthUnit::cm);
+  write_package(dir / "package", r, manifest_json(req, r));
+  GroomBinding b;
+  b.head_from_file = head_from_file_of_package(dir / "package");
+  const BoundGroom turned = bind_groom(read_groom(dir / "bangs_turned_cm.hair"), read_package(dir / "package"), b);
+  b.head_from_file = head_from_file_of_package(bangs_package());
+  const BoundGroom original = bind_groom(read_groom(test::bangs_groom()), read_package(bangs_package()), b);
+  std::printf("turned and in cm: %d roots on the scalp, %d on the head, %d off; the original %d, %d, %d\n",
+              turned.on_scalp, turned.on_head, turned.off, original.on_scalp, original.on_head, original.off);
+  EXPECT_NEAR(turned.on_scalp, original.on_scalp, 2);
+  ASSERT_EQ(turned.source.size(), original.source.size());
+  double worst = 0;
+  for (size_t k = 0; k < turned.source.size(); ++k)
+    worst = std::max(worst, (turned.state.root_head[k] - original.state.root_head[k]).norm());
+  std::printf("bound roots: at most %.2f mm from the original's, head frame\n", 1e3 * worst);
+  EXPECT_LT(worst, 3e-3);
+}
+
 TEST(Groom, BangsAtRestHoldsItsShapeWithTheSagFreeStartAndSagsWithout) {
   ASSERT_TRUE(test::have(test::bangs_groom()));
   const Package package = read_package(bangs_package());
