@@ -236,7 +236,10 @@ void add_run_command(CLI::App& app) {
       "DIR/frames.bin (float32 x y z of every mass, frame after frame), DIR/frames.json (the index:\n"
       "frames, times, head poses, contacts, timings), DIR/scene.json (the effective scene) and\n"
       "DIR/frame_NNNN.png for the scene's render_frames: the hair drawn at the level the scene's render\n"
-      "section picks (by camera distance, or fixed), from its camera keys or framed from the side.");
+      "section picks (by camera distance, or fixed), from its camera keys or framed from the side;\n"
+      "DIR/view_SIDE.png for outputs.render_views. For other tools: DIR/hair/frame_NNNN.hair (HAIR) and\n"
+      "DIR/hair.usda (USD BasisCurves, time-sampled) with outputs.hair_files and outputs.usda. The hair is\n"
+      "grown from the package's roots (hair.style drape or combed) or a groom (groom.file: .hair, .data).");
   cmd->add_option("--scene", o->scene, "Scene file (JSON)")->required();
   cmd->add_option("--out", o->out, "Output folder")->required();
   cmd->callback([o] { run(*o); });

@@ -15,9 +15,12 @@ void set_rest_shape(HairState& s, const HairPhysics& p, const Eigen::Isometry3d&
   }
   const Eigen::Matrix3d head_from_world = world_from_head.linear().transpose();
   s.shape_head.assign(s.x.size(), Eigen::Vector3d::Zero());
-  for (size_t i = 0; i < s.x.size(); ++i)
-    if (!s.is_root(i))
-      s.shape_head[i] = head_from_world * (s.x[i] - s.x[i - 1] + (how == RestShape::sag_free ? Eigen::Vector3d(-f[i] / p.shape_stiffness_n_per_m) : Eigen::Vector3d::Zero()));
+  for (size_t i = 0; i < s.x.size(); ++i) {
+    if (s.is_root(i)) continue;
+    Eigen::Vector3d offset = s.x[i] - s.x[i - 1];
+    if (how == RestShape::sag_free) offset -= f[i] / p.shape_stiffness_n_per_m;
+    s.shape_head[i] = head_from_world * offset;
+  }
 }
 
 }  // namespace hairlod

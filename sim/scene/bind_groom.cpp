@@ -129,8 +129,7 @@ BoundGroom bind_groom(const HairStrands& g, const Package& package, const GroomB
     }
   }
   const size_t kept = out.source.size();
-  std::vector<double> to_head(out.root_to_head_m);
-  const double median_to_head = median_of(to_head);
+  const double median_to_head = median_of(out.root_to_head_m);
   if (out.off * 2 > int(strands))
     throw Error("groom: " + std::to_string(out.off) + " of " + std::to_string(strands) +
                 " roots are off the head (median " + std::to_string(median_to_head * 1e3) +

@@ -6,9 +6,10 @@
 // same resting hair). Combed hair (hair.style) and a groom (groom.file,
 // bound by bind_groom.h) are not settled: they are put outside the collider
 // at rest length, and their rest shape (sim/physics/rest_shape.h) is taken
-// there, sag-free by default, so they start as styled. Each frame then runs the scene's integrator, forces
-// and collisions over its substeps (sim/scene/stepper.h) while the head
-// follows pose: the scene's motion in a run, the mouse in the viewer.
+// there, sag-free by default, so they start as styled. Each frame then runs
+// the scene's integrator, forces and collisions over its substeps
+// (sim/scene/stepper.h) while the head follows pose: the scene's motion in a
+// run, the mouse in the viewer.
 #include <memory>
 
 #include "gl/read_package.h"
