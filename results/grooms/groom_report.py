@@ -39,6 +39,7 @@ def movement_mm(run):
 
 
 binding = json.load(open(os.path.join(work, "binding.json")))
+binding["groom"] = os.path.basename(binding["groom"])  # no machine's path in committed results
 rest = {name: movement_mm(os.path.join(work, "rest_" + name))
         for name in ["sag_free", "geometric", "sag_free_hair_2mm", "sag_free_hair_0.5mm"]}
 turn_index, turn = frames_of(os.path.join(work, "turn"))
