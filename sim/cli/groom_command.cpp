@@ -14,8 +14,8 @@ namespace {
 
 struct GroomOptions {
   std::string package, groom, units;
-  int masses = 32;
-  double on_scalp_mm = 3, on_head_mm = 10;
+  int masses = GroomBinding{}.masses;
+  double on_scalp_mm = 1e3 * GroomBinding{}.on_scalp_m, on_head_mm = 1e3 * GroomBinding{}.on_head_m;
   bool drop_off_scalp = false, json = false;
 };
 

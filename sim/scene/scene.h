@@ -22,6 +22,7 @@
 
 #include "sim/lod/lod_select.h"
 #include "sim/physics/integrators.h"
+#include "sim/scene/bind_groom.h"
 #include "sim/scene/grow_skeletons.h"
 
 namespace hairlod {
@@ -112,9 +113,9 @@ struct CollisionSpec {
 struct GroomSpec {
   std::filesystem::path file;       // empty: grow the hair; absolute after parse_scene
   std::string units;                // the groom's unit ("mm", ...); empty: its head's, from the package
-  double on_scalp_m = 0.003;        // GroomBinding's
-  double on_head_m = 0.01;
-  bool drop_off_scalp = false;
+  double on_scalp_m = GroomBinding{}.on_scalp_m;  // GroomBinding's, with its defaults
+  double on_head_m = GroomBinding{}.on_head_m;
+  bool drop_off_scalp = GroomBinding{}.drop_off_scalp;
   bool operator==(const GroomSpec&) const = default;
 };
 
