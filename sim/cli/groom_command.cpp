@@ -26,6 +26,18 @@ double quantile_mm(std::vector<double> v, double q) {
   return 1e3 * v[std::min(v.size() - 1, size_t(q * double(v.size() - 1) + 0.5))];
 }
 
+}  // namespace
+
+nlohmann::json binding_json(const BoundGroom& g) {
+  return {{"strands_in_file", g.place.size()}, {"on_scalp", g.on_scalp}, {"on_head", g.on_head}, {"off", g.off},
+          {"too_short", g.too_short}, {"dropped", g.dropped}, {"kept", g.source.size()},
+          {"root_to_head_mm", {{"median", quantile_mm(g.root_to_head_m, 0.5)}, {"p90", quantile_mm(g.root_to_head_m, 0.9)},
+                               {"max", quantile_mm(g.root_to_head_m, 1)}}},
+          {"root_to_scalp_mm", {{"median", quantile_mm(g.root_to_scalp_m, 0.5)}, {"max", quantile_mm(g.root_to_scalp_m, 1)}}}};
+}
+
+namespace {
+
 void report(const GroomOptions& o) {
   const HairStrands groom = read_groom(o.groom);
   const Package package = read_package(o.package);
@@ -40,14 +52,10 @@ void report(const GroomOptions& o) {
     for (int m = 1; m < o.masses; ++m) l += g.state.rest(size_t(k * o.masses + m));
     length.push_back(l);
   }
-  const nlohmann::json j = {
-      {"groom", o.groom}, {"strands_in_file", groom.size()}, {"points_in_file", groom.points.size()},
-      {"on_scalp", g.on_scalp}, {"on_head", g.on_head}, {"off", g.off}, {"too_short", g.too_short},
-      {"kept", g.source.size()}, {"masses_per_strand", o.masses},
-      {"root_to_head_mm", {{"median", quantile_mm(g.root_to_head_m, 0.5)}, {"p90", quantile_mm(g.root_to_head_m, 0.9)},
-                           {"max", quantile_mm(g.root_to_head_m, 1)}}},
-      {"root_to_scalp_mm", {{"median", quantile_mm(g.root_to_scalp_m, 0.5)}, {"max", quantile_mm(g.root_to_scalp_m, 1)}}},
-      {"strand_length_mm", {{"min", quantile_mm(length, 0)}, {"median", quantile_mm(length, 0.5)}, {"max", quantile_mm(length, 1)}}}};
+  nlohmann::json j = binding_json(g);
+  j["groom"] = o.groom, j["points_in_file"] = groom.points.size(), j["masses_per_strand"] = o.masses;
+  j["strand_length_mm"] = {{"min", quantile_mm(length, 0)}, {"median", quantile_mm(length, 0.5)},
+                           {"max", quantile_mm(length, 1)}};
   if (o.json) {
     std::printf("%s\n", j.dump(2).c_str());
     return;

@@ -14,6 +14,7 @@
 #include "io/write_png.h"
 #include "render/offscreen_gl.h"
 #include "render/render_scene.h"
+#include "sim/cli/groom_command.h"
 #include "sim/cli/hair_export.h"
 #include "sim/lod/hair_geometry.h"
 #include "sim/lod/hair_view.h"
@@ -43,16 +44,6 @@ void show_progress(int frame, int frames) {
 json accuracy_json(const FrameAccuracy& a) {
   return {{"max_stretch", a.max_stretch}, {"p99_stretch", a.p99_stretch}, {"beneath_surface", a.beneath},
           {"pairs_under_tolerance", a.pairs_under_tolerance}, {"energy_j", a.energy_j}};
-}
-
-// Where the groom's roots went (bind_groom.h).
-json groom_json(const BoundGroom& g) {
-  std::vector<double> to_head = g.root_to_head_m;
-  std::sort(to_head.begin(), to_head.end());
-  return {{"strands_in_file", g.place.size()}, {"kept", g.source.size()}, {"on_scalp", g.on_scalp},
-          {"on_head", g.on_head}, {"off", g.off}, {"too_short", g.too_short}, {"dropped", g.dropped},
-          {"root_to_head_m", {{"median", to_head.empty() ? 0.0 : to_head[to_head.size() / 2]},
-                              {"max", to_head.empty() ? 0.0 : to_head.back()}}}};
 }
 
 json pose_json(const Eigen::Isometry3d& p) {
@@ -198,7 +189,7 @@ void run(const RunOptions& o) {
                      {"ms_per_frame", 1e3 * r.timings.simulate_s / r.frames}, {"max_frame_ms", r.timings.max_frame_ms},
                      {"frames_on_all_threads", r.timings.frames_on_all_threads}}},
       {"threads", scene_threads(scene)}};
-  if (r.groom) index["groom"] = groom_json(*r.groom);
+  if (r.groom) index["groom"] = binding_json(*r.groom);
   frames.commit();
   write_file_atomically(dir / "frames.json", index.dump(2) + "\n");
   write_file_atomically(dir / "scene.json", scene_to_json(scene, dir).dump(2) + "\n");

@@ -62,21 +62,20 @@ SceneSim::SceneSim(const Scene& sc, const Package& package, PoseAt pose) : physi
   t0 = Clock::now();
   const Eigen::Isometry3d start = pose(0);
   for (auto& x : s_.x) x = start * x;
+  // The start's collider: the scene's, swept when it has none.
+  const ScalpContact start_scalp(surface, sc.collision.scalp == ScalpMethod::none ? ScalpMethod::swept : sc.collision.scalp,
+                                 sc.shell);
   if (styled) {
     // Outside the collider at rest length from the roots, then the rest shape taken there.
-    const ScalpContact outside(surface, sc.collision.scalp == ScalpMethod::none ? ScalpMethod::swept : sc.collision.scalp,
-                               sc.shell);
     StepInputs in;
-    in.scalp = &outside, in.pose0 = in.pose1 = start, in.threads = scene_threads(sc);
+    in.scalp = &start_scalp, in.pose0 = in.pose1 = start, in.threads = scene_threads(sc);
     restore_lengths_outside(s_, in);
     set_rest_shape(s_, physics_, start, sc.hair.rest_shape);
   } else {  // settle on the still head at its starting pose
-    const ScalpContact settle_scalp(surface, sc.collision.scalp == ScalpMethod::none ? ScalpMethod::swept : sc.collision.scalp,
-                                    sc.shell);
     HairPhysics damped = physics_;
     damped.air_friction_n_s_per_m = std::max(physics_.air_friction_n_s_per_m, 2e-4);
     StepperSetup settle;
-    settle.in.physics = &damped, settle.in.scalp = &settle_scalp, settle.in.dt = 1.0 / 120;
+    settle.in.physics = &damped, settle.in.scalp = &start_scalp, settle.in.dt = 1.0 / 120;
     settle.in.threads = scene_threads(sc);
     settle.in.keep_lengths = sc.collision.keep_lengths;
     settle.in.pose0 = settle.in.pose1 = start;

@@ -9,7 +9,7 @@
 
 #include <cmath>
 
-#include "scalp_tools/package.h"
+#include "support/packages.h"
 #include "sim/scene/run_scene.h"
 #include "support/test_paths.h"
 #include "synth/synthetic_head.h"
@@ -23,10 +23,7 @@ const std::filesystem::path& synthetic_package() {
     PreprocessRequest req;
     req.import.path = test::synthetic_head_obj();
     req.import.frame_source = FrameSource::axes;  // the head's own frame, where its eyes are known
-    const PreprocessResult r = preprocess(req);
-    const std::filesystem::path d = test::temp_dir("combed") / "package";
-    write_package(d, r, manifest_json(req, r));
-    return d;
+    return test::written_package("combed", req);
   }();
   return dir;
 }

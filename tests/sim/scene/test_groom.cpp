@@ -12,10 +12,10 @@
 #include "io/import_mesh.h"
 #include "io/read_groom.h"
 #include "io/write_obj.h"
-#include "scalp_tools/package.h"
 #include "sim/scene/bind_groom.h"
 #include "io/write_hair.h"
 #include "sim/scene/run_scene.h"
+#include "support/packages.h"
 #include "support/test_paths.h"
 
 using namespace hairlod;
@@ -27,10 +27,7 @@ const std::filesystem::path& bangs_package() {
   static const std::filesystem::path dir = [] {
     PreprocessRequest req;
     req.import.path = test::bangs_head();
-    const PreprocessResult r = preprocess(req);
-    const std::filesystem::path d = test::temp_dir("groom") / "bangs_package";
-    write_package(d, r, manifest_json(req, r));
-    return d;
+    return test::written_package("groom", req);
   }();
   return dir;
 }
@@ -150,7 +147,7 @@ TEST(Groom, ATurnedGroomInCentimetresLandsOnItsTurnedHeadAsTheOriginal) {
   raw.path = test::bangs_head(), raw.frame_source = FrameSource::matrix, raw.units = LengthUnit::mm;
   TriMesh head = import_mesh(raw).mesh;
   for (auto& v : head.vertices) v = 100.0 * (turn * v);  // turned, in cm
-  const auto dir = test::temp_dir("groom_turned");
+  const auto dir = test::temp_dir("groom_turned_files");
   write_obj(head, dir / "bangs_turned_cm.obj");
   HairStrands groom = read_groom(test::bangs_groom());
   std::vector<int> counts;
@@ -161,12 +158,12 @@ TEST(Groom, ATurnedGroomInCentimetresLandsOnItsTurnedHeadAsTheOriginal) {
 
   PreprocessRequest req;
   req.import.path = dir / "bangs_turned_cm.obj";
-  const PreprocessResult r = preprocess(req);
-  ASSERT_EQ(r.imported.report.units, LengthUnit::cm);
-  write_package(dir / "package", r, manifest_json(req, r));
+  const std::filesystem::path package = test::written_package("groom_turned", req);
   GroomBinding b;
-  b.head_from_file = head_from_file_of_package(dir / "package");
-  const BoundGroom turned = bind_groom(read_groom(dir / "bangs_turned_cm.hair"), read_package(dir / "package"), b);
+  b.head_from_file = head_from_file_of_package(package);
+  // The unit found (cm) is in head_from_file: 1 file unit = 0.01 m.
+  ASSERT_NEAR(b.head_from_file.row(0).norm(), 0.01, 1e-12);
+  const BoundGroom turned = bind_groom(read_groom(dir / "bangs_turned_cm.hair"), read_package(package), b);
   b.head_from_file = head_from_file_of_package(bangs_package());
   const BoundGroom original = bind_groom(read_groom(test::bangs_groom()), read_package(bangs_package()), b);
   std::printf("turned and in cm: %d roots on the scalp, %d on the head, %d off; the original %d, %d, %d\n",

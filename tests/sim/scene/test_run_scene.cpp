@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "scalp_tools/package.h"
+#include "support/packages.h"
 #include "support/test_paths.h"
 #include "synth/synthetic_head.h"
 
@@ -20,10 +20,7 @@ const std::filesystem::path& synthetic_package() {
     req.import.path = test::synthetic_head_obj();
     req.import.frame_source = FrameSource::axes;  // the analytic surface is the referee, in the head's own frame
     req.roots.count = 5000;
-    const PreprocessResult r = preprocess(req);
-    const std::filesystem::path d = test::temp_dir("run_scene") / "package";
-    write_package(d, r, manifest_json(req, r));
-    return d;
+    return test::written_package("run_scene", req);
   }();
   return dir;
 }
