@@ -115,6 +115,12 @@ add_subdirectory(src)
 add_subdirectory(scalp_tools)
 add_subdirectory(sim)
 
+# The fuzz preset (clang, libFuzzer): only the fuzz targets are built (`make fuzz`).
+option(HAIRLOD_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only)" OFF)
+if(HAIRLOD_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
+
 # Our own switch: a dependency's config sets BUILD_TESTING off behind our back.
 option(HAIRLOD_TESTS "Build the test suite" ON)
 if(HAIRLOD_TESTS)

@@ -11,6 +11,10 @@ DEBIAN_PACKAGES := \
   libglfw3-dev xvfb xauth libbullet-dev \
   assimp-testmodels
 
+# `make fuzz` alone: clang and its libFuzzer/sanitizer runtime.
+FUZZ_PACKAGES := clang libclang-rt-14-dev
+FUZZ_SECONDS ?= 60
+
 PRESET ?= release
 # Each preset's own folder, as CMakePresets.json names it: build/, build-dev/, build-asan/.
 BUILD_DIR := $(if $(filter release,$(PRESET)),build,build-$(PRESET))
@@ -18,7 +22,7 @@ JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 DEMO_OUT := results/demo
 
-.PHONY: all deps deps-npm configure build demo test clean help
+.PHONY: all deps install-packages deps-npm configure build demo test test-asan fuzz clean help
 
 all: build
 
@@ -27,14 +31,19 @@ help:
 	@echo "make test   install dependencies, build, run every test (ctest)"
 	@echo "make deps   install the Debian packages listed in this Makefile (apt-get)"
 	@echo "make build  configure and build into $(BUILD_DIR)/ (PRESET=$(PRESET))"
+	@echo "make test-asan  the unit tests built and run under AddressSanitizer and UBSan (build-asan/)"
+	@echo "make fuzz   build the libFuzzer targets (clang, build-fuzz/) and run each for FUZZ_SECONDS=$(FUZZ_SECONDS) s"
 
 # Installs only what is missing; prints one line and does nothing otherwise.
 deps:
+	@$(MAKE) --no-print-directory install-packages PACKAGES="$(DEBIAN_PACKAGES)"
+
+install-packages:
 	@missing=""; \
-	for p in $(DEBIAN_PACKAGES); do \
+	for p in $(PACKAGES); do \
 	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "install ok installed" || missing="$$missing $$p"; \
 	done; \
-	if [ -z "$$missing" ]; then echo "deps: all $(words $(DEBIAN_PACKAGES)) Debian packages present"; \
+	if [ -z "$$missing" ]; then echo "deps: all $(words $(PACKAGES)) Debian packages present"; \
 	else echo "deps: installing$$missing"; \
 	  $(SUDO) env DEBIAN_FRONTEND=noninteractive apt-get update -q && \
 	  $(SUDO) env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends $$missing; \
@@ -77,5 +86,20 @@ demo: build
 test: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
 
+# The unit tests once more under AddressSanitizer and UBSan (any UBSan report
+# fails the test). results/reliability/README.md says which tests and why.
+ASAN_TESTS_EXCLUDE := $(shell cat tests/asan_excluded.txt 2>/dev/null | grep -v '^\#' | paste -sd'|')
+test-asan:
+	$(MAKE) --no-print-directory PRESET=asan build
+	cd build-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+	  ctest --output-on-failure -j $(JOBS) --timeout 1200 -E '$(ASAN_TESTS_EXCLUDE)'
+
+# libFuzzer targets (tests/fuzz/), each run for FUZZ_SECONDS; a crash fails.
+fuzz: deps
+	@$(MAKE) --no-print-directory install-packages PACKAGES="$(FUZZ_PACKAGES)"
+	@[ -f build-fuzz/CMakeCache.txt ] && [ build-fuzz/CMakeCache.txt -nt CMakePresets.json ] || cmake --preset fuzz
+	cmake --build build-fuzz -j $(JOBS) --target fuzz_all
+	JOBS=$(JOBS) tests/fuzz/run.sh build-fuzz $(FUZZ_SECONDS)
+
 clean:
-	rm -rf $(BUILD_DIR) build-dev build-asan
+	rm -rf $(BUILD_DIR) build-dev build-asan build-fuzz

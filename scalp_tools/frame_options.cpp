@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "gl/read_manifest.h"
 
 namespace hairlod {
 namespace {
@@ -14,17 +15,10 @@ namespace {
 void read_frame_from(const std::string& value, ImportRequest& r) {
   std::vector<double> numbers;
   if (std::filesystem::is_regular_file(value)) {
-    std::ifstream in(value);
-    nlohmann::json m;
-    try {
-      m = nlohmann::json::parse(in);
-      for (const auto& row : m.at("frame").at("head_from_file"))
-        for (const auto& x : row) numbers.push_back(x.get<double>());
-      if (m.contains("source") && m["source"].contains("units"))
-        r.units = parse_unit(m["source"]["units"].get<std::string>());
-    } catch (const std::exception& e) {
-      fail(value, std::string("--frame-from: not a manifest with frame.head_from_file (") + e.what() + ")");
-    }
+    const ManifestFrame m = read_manifest_frame(value);
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) numbers.push_back(m.head_from_file(i, j));
+    if (m.units) r.units = m.units;
   } else {
     std::string text = value;
     for (char& c : text)

@@ -1,10 +1,10 @@
 #include "scalp_tools/package.h"
 
-#include <unistd.h>
 
 #include <cmath>
 
 #include "core/error.h"
+#include "core/interrupt.h"
 #include "core/sha256.h"
 #include "core/version.h"
 #include "geometry/mesh_topology.h"
@@ -12,6 +12,7 @@
 #include "gl/write_gl_raw.h"
 #include "gl/write_glb.h"
 #include "io/atomic_write.h"
+#include "io/staged_folder.h"
 #include "scalp_tools/frame_options.h"
 
 namespace hairlod {
@@ -141,31 +142,20 @@ nlohmann::json manifest_json(const PreprocessRequest& req, const PreprocessResul
 
 void write_package(const std::filesystem::path& dir, const PreprocessResult& r, const nlohmann::json& manifest,
                    const PackageFormats& formats) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  const fs::path target = fs::absolute(dir);
-  const fs::path staging = target.string() + ".partial-" + std::to_string(::getpid());
-  fs::remove_all(staging, ec);
-  try {
-    // The skin only: helper pieces (eyes, a hair-proxy shell, cubes) are no collider.
-    GlPrimitive head = triangle_mesh_primitive(package_format::kHead, submesh(r.imported.mesh, r.imported.skin.skin_faces));
-    GlPrimitive scalp = triangle_mesh_primitive(package_format::kScalp, r.remeshed.mesh);
-    scalp.colour[0] = 0.35f, scalp.colour[1] = 0.22f, scalp.colour[2] = 0.12f;
-    head.colour[0] = 0.85f, head.colour[1] = 0.68f, head.colour[2] = 0.58f;
-    const std::vector<GlPrimitive> prims = {head, scalp, roots_primitive(r.roots)};
-    if (formats.glb) write_glb(staging / package_format::kGlbFile, prims);
-    if (formats.gl_raw) write_gl_raw(staging / package_format::kRawFile, staging / package_format::kRawLayoutFile, prims);
-    write_file_atomically(staging / package_format::kManifestFile, manifest.dump(2) + "\n");
-  } catch (...) {
-    fs::remove_all(staging, ec);
-    throw;
-  }
-  const fs::path old = target.string() + ".old-" + std::to_string(::getpid());
-  if (fs::exists(target)) fs::rename(target, old, ec);
-  if (ec) fail(target, "cannot replace the existing package: " + ec.message());
-  fs::rename(staging, target, ec);
-  if (ec) fail(target, "cannot move the package into place: " + ec.message());
-  fs::remove_all(old, ec);
+  StagedFolder out(dir, "package", {package_format::kManifestFile, package_format::kGlbFile, package_format::kRawLayoutFile});
+  const std::filesystem::path& staging = out.dir();
+  // The skin only: helper pieces (eyes, a hair-proxy shell, cubes) are no collider.
+  GlPrimitive head = triangle_mesh_primitive(package_format::kHead, submesh(r.imported.mesh, r.imported.skin.skin_faces));
+  GlPrimitive scalp = triangle_mesh_primitive(package_format::kScalp, r.remeshed.mesh);
+  scalp.colour[0] = 0.35f, scalp.colour[1] = 0.22f, scalp.colour[2] = 0.12f;
+  head.colour[0] = 0.85f, head.colour[1] = 0.68f, head.colour[2] = 0.58f;
+  const std::vector<GlPrimitive> prims = {head, scalp, roots_primitive(r.roots)};
+  if (formats.glb) write_glb(staging / package_format::kGlbFile, prims);
+  if (formats.gl_raw) write_gl_raw(staging / package_format::kRawFile, staging / package_format::kRawLayoutFile, prims);
+  // The manifest last: a folder with it was written whole.
+  write_file_atomically(staging / package_format::kManifestFile, manifest.dump(2) + "\n");
+  throw_if_interrupted();
+  out.commit();
 }
 
 }  // namespace hairlod

@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "core/error.h"
+#include "core/interrupt.h"
 #include "geometry/mesh_topology.h"
 #include "geometry/triangle_quality.h"
 #include "scalp_tools/plausibility.h"
@@ -36,6 +37,7 @@ PreprocessResult preprocess(const PreprocessRequest& req, const Progress& progre
     const double s = clock.lap();
     r.timings_s.emplace_back(stage, s);
     if (progress) progress(stage, s);
+    throw_if_interrupted();  // Ctrl-C takes effect between stages
   };
   const auto& path = req.import.path;
 

@@ -1,14 +1,12 @@
 #include "scalp_tools/separate_scalp.h"
 
 #include <algorithm>
-#include <fstream>
-#include <iterator>
-#include <sstream>
 #include <set>
 
 #include "core/error.h"
 #include "geometry/cut_level_set.h"
 #include "geometry/mesh_topology.h"
+#include "io/read_face_list.h"
 #include "io/read_image.h"
 
 namespace hairlod {
@@ -79,25 +77,7 @@ std::vector<int> select_scalp_faces(const TriMesh& mesh, const ScalpOverride& ch
                   (list.empty() ? "none" : list) + ")");
     }
   } else if (choice.faces) {
-    std::ifstream file(*choice.faces);
-    if (!file) fail(*choice.faces, "cannot open face list");
-    std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
-    std::replace(text.begin(), text.end(), ',', ' ');
-    std::istringstream in(text);
-    std::string token;
-    while (in >> token) {
-      long long f = -1;
-      try {
-        f = std::stoll(token);
-      } catch (...) {
-        fail(*choice.faces, "not a face index: '" + token + "'");
-      }
-      if (f < 0 || f >= n) fail(*choice.faces, "face " + token + " out of range (the head has " + std::to_string(n) + ")");
-      faces.push_back(static_cast<int>(f));
-    }
-    std::sort(faces.begin(), faces.end());
-    faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
-    if (faces.empty()) fail(*choice.faces, "face list is empty");
+    faces = read_face_list(*choice.faces, n);
   }
   return faces;
 }

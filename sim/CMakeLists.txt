@@ -23,6 +23,7 @@ target_link_libraries(hairlod_physics PUBLIC hairlod_collision Eigen3::Eigen PRI
 
 add_library(hairlod_scene STATIC
   scene/bind_groom.cpp
+  scene/blow_up.cpp
   scene/comb_field.cpp
   scene/grow_skeletons.cpp
   scene/head_motion.cpp

@@ -33,13 +33,17 @@ target_compile_options(hairlod_collision PUBLIC -ffp-contract=off)
 # hairlod_core: geometry types, import, I/O. No CGAL here (it lives in
 # scalp_tools/ and reference/).
 add_library(hairlod_core STATIC
+  core/interrupt.cpp
   core/sha256.cpp
   geometry/collapse_short_border_edges.cpp
   geometry/cross_sections.cpp
   gl/gl_buffers.cpp
   gl/hair_textures.cpp
+  gl/read_gl_raw.cpp
   gl/read_glb.cpp
+  gl/read_manifest.cpp
   gl/read_package.cpp
+  gl/tiny_gltf.cpp
   gl/write_gl_raw.cpp
   gl/write_glb.cpp
   geometry/cut_level_set.cpp
@@ -58,11 +62,14 @@ add_library(hairlod_core STATIC
   io/atomic_write.cpp
   io/import_mesh.cpp
   io/precheck_file.cpp
+  io/read_face_list.cpp
   io/read_groom.cpp
   io/read_hair.cpp
   io/read_usc_hair.cpp
   io/read_image.cpp
   io/run_plot.cpp
+  io/staged_folder.cpp
+  io/stb_image.cpp
   io/write_hair.cpp
   io/write_obj.cpp
   io/write_png.cpp
@@ -72,7 +79,7 @@ add_library(hairlod_core STATIC
 target_include_directories(hairlod_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hairlod_core
   PUBLIC hairlod_collision Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE assimp::assimp PkgConfig::STB TinyGLTF::TinyGLTF hairlod_warnings)
+  PRIVATE assimp::assimp PkgConfig::STB hairlod_warnings)
 target_compile_definitions(hairlod_core PRIVATE
   HAIRLOD_PLOT_SCRIPT_DEFAULT="${CMAKE_CURRENT_SOURCE_DIR}/plot/plot.py")
 

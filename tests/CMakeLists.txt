@@ -3,6 +3,8 @@
 include(GoogleTest)
 
 add_executable(hairlod_tests
+  fuzz/fuzz_targets.cpp
+  fuzz/test_fuzz_regressions.cpp
   src/collision/test_approximate_point_scalp.cpp
   src/collision/test_ccd.cpp
   src/collision/test_exact_agreement.cpp
@@ -17,6 +19,7 @@ add_executable(hairlod_tests
   src/core/test_sha256.cpp
   src/geometry/test_cut_level_set.cpp
   src/gl/test_hair_textures.cpp
+  src/gl/test_package_readers.cpp
   src/geometry/test_detect_units.cpp
   src/geometry/test_estimate_head_frame.cpp
   src/geometry/test_head_frame.cpp
@@ -27,6 +30,7 @@ add_executable(hairlod_tests
   src/geometry/test_weld_vertices.cpp
   src/io/test_import_mesh.cpp
   src/io/test_atomic_write.cpp
+  src/io/test_read_face_list.cpp
   src/io/test_read_hair.cpp
   src/render/test_render_scene.cpp
   src/synth/test_synthetic_head.cpp
@@ -54,7 +58,7 @@ add_executable(hairlod_tests
   sim/studies/test_stability.cpp
 )
 target_include_directories(hairlod_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hairlod_tests PRIVATE scalp_tools_commands hairlod_reference hairlod_sim_cli TinyGLTF::TinyGLTF GTest::gtest_main hairlod_warnings)
+target_link_libraries(hairlod_tests PRIVATE scalp_tools_commands hairlod_reference hairlod_sim_cli GTest::gtest_main hairlod_warnings)
 target_compile_definitions(hairlod_tests PRIVATE
   HAIRLOD_ASSETS_DEFAULT="${HAIRLOD_ASSETS_DEFAULT}"
   HAIRLOD_ASSIMP_MODELS_DEFAULT="${HAIRLOD_ASSIMP_MODELS}"

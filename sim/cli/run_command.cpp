@@ -8,9 +8,11 @@
 #include <optional>
 
 #include "core/error.h"
+#include "core/interrupt.h"
 #include "core/stopwatch.h"
 #include "geometry/triangle_quality.h"
 #include "io/atomic_write.h"
+#include "io/staged_folder.h"
 #include "io/write_png.h"
 #include "render/offscreen_gl.h"
 #include "render/render_scene.h"
@@ -144,7 +146,9 @@ void run(const RunOptions& o) {
   const auto open_start = SteadyClock::now();
   const Package package = read_package(scene.package);
   const double open_s = seconds_since(open_start);
-  const std::filesystem::path dir(o.out);
+  // Written whole or not at all (io/staged_folder.h): a reader never finds frames of two runs.
+  StagedFolder out(o.out, "hairsim run's output", {"frames.json", "scene.json", "frames.bin"});
+  const std::filesystem::path& dir = out.dir();
 
   FramesWriter frames(dir);
   std::optional<FrameRenderer> renderer;
@@ -160,9 +164,7 @@ void run(const RunOptions& o) {
     if (hair_export) hair_export->add(f);
     if (!scene.outputs.render_views.empty()) last = f;
   }, show_progress);
-  if (!r.finite)
-    throw Error(o.scene + ": the simulation blew up at frame " + std::to_string(r.first_bad_frame) +
-                " (a mass position is not finite); try a smaller time step or more substeps, or another integrator");
+  if (r.blow_up) throw Error(o.scene + ": " + r.blow_up->message());
 
   for (const std::string& side : scene.outputs.render_views) renders.push_back(renderer->render_view(last, side));
   if (hair_export) hair_export->commit();
@@ -192,7 +194,9 @@ void run(const RunOptions& o) {
   if (r.groom) index["groom"] = binding_json(*r.groom);
   frames.commit();
   write_file_atomically(dir / "frames.json", index.dump(2) + "\n");
-  write_file_atomically(dir / "scene.json", scene_to_json(scene, dir).dump(2) + "\n");
+  write_file_atomically(dir / "scene.json", scene_to_json(scene, out.target()).dump(2) + "\n");
+  throw_if_interrupted();
+  out.commit();
   std::fprintf(stderr, "hairsim run: %d strands x %d masses, %d frames in %.2f s on up to %d threads (all of them "
                "on %lld frames, one on the others: the faster, as measured), %.3f ms per frame (max %.3f), %zu renders; "
                "wrote %s\n", r.strands, r.masses_per_strand, r.frames, r.timings.simulate_s, scene_threads(scene),

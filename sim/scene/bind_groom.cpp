@@ -11,6 +11,8 @@
 #include "core/parallel_for.h"
 #include "geometry/closest_on_triangle.h"
 #include "geometry/head_frame.h"
+#include "gl/package_format.h"
+#include "gl/read_manifest.h"
 
 namespace hairlod {
 namespace {
@@ -148,23 +150,8 @@ Eigen::Matrix3d head_from_file_of_package(const std::filesystem::path& dir, cons
   std::optional<LengthUnit> unit;
   if (!units.empty() && !(unit = parse_unit(units)))
     throw Error("groom units '" + units + "': not a unit (m, cm, mm, in, ...)");
-  const auto file = dir / "manifest.json";
-  std::ifstream in(file);
-  if (!in) fail(file, "cannot open the package's manifest (needed to put a groom in its head's frame)");
-  try {
-    const nlohmann::json m = nlohmann::json::parse(in);
-    Eigen::Matrix3d r;
-    const auto& rows = m.at("frame").at("head_from_file");
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) r(i, j) = rows.at(size_t(i)).at(size_t(j)).get<double>();
-    if (!(r.allFinite() && std::abs(r.determinant()) > 0)) throw std::runtime_error("a singular frame.head_from_file");
-    return unit ? Eigen::Matrix3d(metres_per_unit(*unit) / r.row(0).norm() * r) : r;
-  } catch (const Error&) {
-    throw;
-  } catch (const std::exception& e) {
-    fail(file, std::string("no frame.head_from_file to put a groom in its head's frame (") +
-                   e.what() + ")");
-  }
+  const Eigen::Matrix3d r = read_manifest_frame(dir / package_format::kManifestFile).head_from_file;
+  return unit ? Eigen::Matrix3d(metres_per_unit(*unit) / r.row(0).norm() * r) : r;
 }
 
 }  // namespace hairlod

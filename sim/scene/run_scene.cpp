@@ -2,7 +2,9 @@
 
 #include <set>
 
+#include "core/interrupt.h"
 #include "core/stopwatch.h"
+#include "sim/scene/blow_up.h"
 #include "sim/scene/grow_skeletons.h"
 #include "sim/scene/head_motion.h"
 #include "sim/scene/scene_sim.h"
@@ -52,16 +54,15 @@ RunSummary run_scene(const Scene& sc, const Package& package, const FrameSink& k
   acc.energy_start_j = acc.energy_end_j = first.energy_j, acc.energy_max_drift_j = 0;
   emit(0, {}, first);
   for (int frame = 1; frame <= frames; ++frame) {
+    throw_if_interrupted();  // Ctrl-C takes effect between frames
     const auto frame_start = Clock::now();
     const FrameStats stats = sim.advance();
     const double ms = ms_since(frame_start);
     out.timings.simulate_s += 1e-3 * ms, out.timings.max_frame_ms = std::max(out.timings.max_frame_ms, ms);
     out.timings.frames_on_all_threads += sim.last_frame_threads() > 1;
     out.frames = frame;
-    bool finite = true;
-    for (const auto& x : s.x) finite = finite && x.allFinite();
-    if (!finite) {
-      out.finite = false, out.first_bad_frame = frame;
+    if ((out.blow_up = find_blow_up(s, frame))) {
+      out.blow_up->cause = likely_blow_up_cause(sc, s);
       break;
     }
     acc.close_pairs_found += stats.last_hair_pairs;

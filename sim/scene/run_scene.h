@@ -3,7 +3,7 @@
 // (sim/scene/scene_sim.h), then the scene's motion, integrator, forces and
 // collisions frame after frame. Every kept frame goes to `keep` as it is
 // made (the caller writes or renders it; nothing piles up here); the run
-// stops at the first frame with a position that is not finite.
+// stops at the first frame that blew up (sim/scene/blow_up.h).
 #include <functional>
 #include <optional>
 #include <vector>
@@ -11,6 +11,7 @@
 #include "gl/read_package.h"
 #include "sim/physics/accuracy.h"
 #include "sim/scene/bind_groom.h"
+#include "sim/scene/blow_up.h"
 #include "sim/scene/scene.h"
 
 namespace hairlod {
@@ -48,11 +49,10 @@ struct RunTimings {
 
 struct RunSummary {
   int strands = 0, masses_per_strand = 0;
-  int frames = 0;           // simulated (all of the scene's unless one was not finite)
+  int frames = 0;           // simulated (all of the scene's unless it blew up)
   RunTimings timings;
   RunAccuracy accuracy;
-  bool finite = true;
-  int first_bad_frame = -1;  // the first frame with a position not finite
+  std::optional<BlowUp> blow_up;  // where the run stopped, when a link went past kBlowUpStretch or not finite
   std::optional<BoundGroom> groom;  // the groom's binding (its state left empty); none for grown hair
 };
 

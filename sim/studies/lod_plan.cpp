@@ -89,7 +89,7 @@ std::vector<GuideRun> simulate_guide_runs(const PlanRequest& req, const Package&
     GuideRun& g = runs[k];
     g.guides = counts[k];
     const RunSummary run = run_scene(s, package, [&](const RunFrame& f) { g.at[f.index] = f; });
-    if (!run.finite) throw Error("plan: the simulation of " + std::to_string(counts[k]) + " skeletons blew up");
+    if (run.blow_up) throw Error("plan: with " + std::to_string(counts[k]) + " skeletons, " + run.blow_up->message());
     g.sim_ms = 1e3 * run.timings.simulate_s / run.frames;
     const RunFrame& first = g.at.begin()->second;
     const Eigen::Isometry3f to_head = first.pose.inverse().cast<float>();

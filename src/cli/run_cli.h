@@ -1,12 +1,14 @@
 #pragma once
 // Shared main() body of the executables: parse, run the chosen subcommand's
-// callback, and turn every failure into one line on stderr and exit 2.
+// callback, and turn every failure into one line on stderr and exit 2 (an
+// interruption: 128 + the signal, as a shell reports it; core/interrupt.h).
 #include <CLI/CLI.hpp>
 #include <exception>
 #include <iostream>
 #include <string>
 
 #include "core/error.h"
+#include "core/interrupt.h"
 
 namespace hairlod {
 
@@ -17,6 +19,7 @@ struct ExitWith {
 };
 
 inline int run_cli(CLI::App& app, int argc, char** argv) {
+  install_interrupt_handlers();
   try {
     app.parse(argc, argv);
     return 0;
@@ -31,6 +34,9 @@ inline int run_cli(CLI::App& app, int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     std::cerr << app.get_name() << ": error: " << e.what() << " (see --help)\n";
     return 2;
+  } catch (const Interrupted& e) {
+    std::cerr << app.get_name() << ": " << e.what() << "\n";
+    return 128 + e.signal();
   } catch (const Error& e) {
     std::cerr << app.get_name() << ": error: " << e.what() << "\n";
     return 2;

@@ -1,6 +1,6 @@
 #include "gl/read_glb.h"
 
-#include <tiny_gltf.h>
+#include "gl/tiny_gltf.h"
 
 #include <cstring>
 #include <fstream>
@@ -29,10 +29,21 @@ const unsigned char* accessor_data(const tinygltf::Model& m, const tinygltf::Acc
   if (view.buffer < 0 || view.buffer >= static_cast<int>(m.buffers.size())) fail(path, "buffer view without a buffer");
   const auto& buffer = m.buffers[view.buffer];
   stride = view.byteStride ? view.byteStride : element_bytes;
-  const size_t end = view.byteOffset + a.byteOffset + (a.count ? (a.count - 1) * stride + element_bytes : 0);
-  if (end > buffer.data.size() || view.byteOffset + view.byteLength > buffer.data.size())
+  // Every sum checked against the buffer's size, so no product or sum of a
+  // file's numbers wraps around.
+  const size_t size = buffer.data.size();
+  if (view.byteOffset > size || view.byteLength > size - view.byteOffset || a.byteOffset > view.byteLength ||
+      stride < element_bytes || stride > 1024)
+    fail(path, "a buffer view is outside its buffer, or its stride is not the elements'");
+  const size_t room = view.byteLength - a.byteOffset;  // bytes of the view from the accessor on
+  if (a.count && (element_bytes > room || (a.count - 1) > (room - element_bytes) / stride))
     fail(path, "a buffer is missing or shorter than its accessors");
   return buffer.data.data() + view.byteOffset + a.byteOffset;
+}
+
+const tinygltf::Accessor& accessor(const tinygltf::Model& m, int index, const std::filesystem::path& path) {
+  if (index < 0 || index >= static_cast<int>(m.accessors.size())) fail(path, "an accessor index is out of range");
+  return m.accessors[index];
 }
 
 }  // namespace
@@ -41,6 +52,7 @@ std::vector<GlPrimitive> read_glb(const std::filesystem::path& path) {
   if (!std::filesystem::exists(path)) fail(path, "no such file");
   tinygltf::Model model;
   tinygltf::TinyGLTF loader;
+  loader.SetImageLoader(no_image_loader, nullptr);
   std::string err, warn;
   std::ifstream in(path, std::ios::binary);
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -53,19 +65,23 @@ std::vector<GlPrimitive> read_glb(const std::filesystem::path& path) {
     if (mesh.primitives.empty()) continue;
     const auto& prim = mesh.primitives[0];
     if (!prim.attributes.count("POSITION")) fail(path, "mesh '" + mesh.name + "' has no POSITION");
-    PrimitiveBuilder b(mesh.name, static_cast<GlMode>(prim.mode));
+    // glTF's default mode is TRIANGLES (tinygltf says -1 when none is given).
+    const int mode = prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
+    if (mode != 0 && mode != 1 && mode != 3 && mode != 4) fail(path, "mesh '" + mesh.name + "': primitive mode " + std::to_string(mode) + " is not read (points, lines, line strip, triangles)");
+    PrimitiveBuilder b(mesh.name, static_cast<GlMode>(mode));
     std::vector<std::pair<const unsigned char*, size_t>> columns;
     std::vector<int> widths;
-    size_t count = model.accessors.at(prim.attributes.at("POSITION")).count;
+    size_t count = accessor(model, prim.attributes.at("POSITION"), path).count;
     // POSITION first, then the rest in name order.
     std::vector<std::string> names = {"POSITION"};
     for (const auto& [name, index] : prim.attributes)
       if (name != "POSITION") names.push_back(name);
     for (const auto& name : names) {
-      const auto& a = model.accessors.at(prim.attributes.at(name));
+      const auto& a = accessor(model, prim.attributes.at(name), path);
       if (a.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT) fail(path, "attribute " + name + " is not float");
       if (a.count != count) fail(path, "attribute " + name + " has a different count");
       const int n = components(a.type);
+      if (n == 0) fail(path, "attribute " + name + " is not a scalar or a 2-, 3- or 4-vector");
       size_t stride = 0;
       const unsigned char* data = accessor_data(model, a, n * sizeof(float), stride, path);
       b.attribute(name, n);
@@ -81,7 +97,9 @@ std::vector<GlPrimitive> read_glb(const std::filesystem::path& path) {
         p.vertices.insert(p.vertices.end(), f, f + widths[c]);
       }
     if (prim.indices >= 0) {
-      const auto& a = model.accessors.at(prim.indices);
+      const auto& a = accessor(model, prim.indices, path);
+      if (a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT && a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT)
+        fail(path, "mesh '" + mesh.name + "': indices are neither 16- nor 32-bit unsigned");
       const size_t index_bytes = a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT ? 4 : 2;
       size_t stride = 0;
       const unsigned char* data = accessor_data(model, a, index_bytes, stride, path);

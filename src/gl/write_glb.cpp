@@ -1,6 +1,6 @@
 #include "gl/write_glb.h"
 
-#include <tiny_gltf.h>
+#include "gl/tiny_gltf.h"
 
 #include <algorithm>
 #include <cstring>

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include "core/error.h"
+#include "core/interrupt.h"
 
 namespace hairlod {
 
@@ -22,6 +23,7 @@ AtomicFile::~AtomicFile() {
 }
 
 void AtomicFile::write(std::string_view bytes) {
+  throw_if_interrupted();
   out_.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
   if (!out_) fail(path_, "cannot write");
   size_ += bytes.size();

@@ -328,3 +328,16 @@ cli_test(bad_groom.in_a_scene 2 "truncated.hair: .*truncated" 20
          ${HAIRSIM} run --scene ${PKG}/scenes/bad_groom.json --out ${PKG}/bad_groom_run)
 set_tests_properties(cli.bad_groom.in_a_scene PROPERTIES FIXTURES_REQUIRED "bangs_package;bad_grooms"
                      ENVIRONMENT "EXPECT_ABSENT=${PKG}/bad_groom_run/frames.json")
+
+# Reliability (results/reliability/README.md): a blow-up stops the run naming where and why, and
+# writes nothing; an interrupted preprocess or run (SIGINT, SIGTERM, SIGKILL, RLIMIT_FSIZE) leaves
+# the previous output whole or none.
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/cli/scenes/blow_up.json.in ${PKG}/scenes/blow_up.json @ONLY)
+cli_test(hairsim.blow_up_named 2 "blew up at frame [0-9]+: strand [0-9]+, mass [0-9]+ .*nothing was written.*spring limit sqrt\\(m / k\\).*time.substeps >= [0-9]+" 60
+         ${HAIRSIM} run --scene ${PKG}/scenes/blow_up.json --out ${PKG}/run_blow_up)
+set_tests_properties(cli.hairsim.blow_up_named PROPERTIES FIXTURES_REQUIRED synthetic_package
+                     ENVIRONMENT "EXPECT_ABSENT=${PKG}/run_blow_up")
+add_test(NAME cli.interrupted_writes_leave_the_previous_output
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_interrupted.py ${SCALP} ${HAIRSIM}
+                 ${HAIRLOD_SYNTHETIC_HEAD} ${PKG}/interrupted)
+set_tests_properties(cli.interrupted_writes_leave_the_previous_output PROPERTIES TIMEOUT 600)

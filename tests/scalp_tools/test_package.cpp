@@ -1,15 +1,14 @@
 // The package: head.glb read back with tinygltf, and manifest.json's keys.
 #include "scalp_tools/package.h"
 
-#include <iterator>
-
-#include "gl/read_glb.h"
-
 #include <gtest/gtest.h>
-#include <tiny_gltf.h>
 
 #include <fstream>
+#include <iterator>
 
+#include "core/error.h"
+#include "gl/read_glb.h"
+#include "gl/tiny_gltf.h"
 #include "support/test_paths.h"
 
 using namespace hairlod;
@@ -69,6 +68,7 @@ TEST(Package, GlbHoldsHeadScalpAndRootsAndTheManifestHasEveryKey) {
 TEST(Package, RewritingReplacesThePackageWhole) {
   const auto dir = test::temp_dir("package_replace") / "pkg";
   std::filesystem::create_directories(dir);
+  std::ofstream(dir / "manifest.json") << "{}";  // an older package's, with a file the new one has not
   std::ofstream(dir / "stale.txt") << "old";
   PreprocessRequest req;
   req.import.path = test::synthetic_head_obj();
@@ -80,6 +80,19 @@ TEST(Package, RewritingReplacesThePackageWhole) {
   EXPECT_TRUE(std::filesystem::exists(dir / "head.glb"));
   for (const auto& e : std::filesystem::directory_iterator(dir.parent_path()))
     EXPECT_EQ(e.path().filename().string().find(".partial"), std::string::npos) << e.path();
+
+  // A folder of the user's own (no package file in it) is refused and left as it was.
+  const auto theirs = test::temp_dir("package_theirs") / "photos";
+  std::filesystem::create_directories(theirs);
+  std::ofstream(theirs / "holiday.jpg") << "mine";
+  try {
+    write_package(theirs, r, manifest_json(req, r));
+    ADD_FAILURE() << "a folder that is not a package was replaced";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("is not a package"), std::string::npos) << e.what();
+  }
+  EXPECT_TRUE(std::filesystem::exists(theirs / "holiday.jpg"));
+  EXPECT_FALSE(std::filesystem::exists(theirs / "head.glb"));
 }
 
 TEST(Package, RawGlExportHoldsTheSameBuffersAsTheGlb) {

@@ -67,7 +67,7 @@ TEST(CombedHair, TheDefaultSceneLeavesTheFaceClearAndTheDrapeDoesNot) {
   const Package package = read_package(sc.package);
   RunSummary r;
   const std::vector<RunFrame> frames = run_scene_frames(sc, package, &r);
-  ASSERT_TRUE(r.finite);
+  ASSERT_FALSE(r.blow_up) << r.blow_up->message();
   ASSERT_EQ(frames.size(), size_t(scene_frames(sc) + 1));
   const int combed = masses_in_front_of_the_eyes(frames);
   // The same hair draped as in the paper's scenes, on the still head.

@@ -200,7 +200,7 @@ TEST(Groom, BangsFollowsAHeadTurnOutsideTheHeadAtItsLength) {
   sc.motion.amplitude_deg = 60, sc.motion.frequency_hz = 1;
   RunSummary r;
   const std::vector<RunFrame> frames = run_scene_frames(sc, package, &r);
-  ASSERT_TRUE(r.finite);
+  ASSERT_FALSE(r.blow_up) << r.blow_up->message();
   ASSERT_TRUE(r.groom);
   EXPECT_EQ(r.accuracy.max_beneath, 0);
   EXPECT_LT(r.accuracy.max_stretch, 1e-6);

@@ -69,7 +69,7 @@ TEST(RunScene, ViolentShakeLeavesNoMassInsideTheHeadUnderTheScalp) {
               checked, inside, deepest * 1e3);
   EXPECT_GT(checked, 100000);
   EXPECT_EQ(inside, 0);
-  EXPECT_TRUE(r.finite);
+  EXPECT_FALSE(r.blow_up) << r.blow_up->message();
   // The run's own accuracy report agrees (its referee: ray parity on the package's head), and the
   // strands keep their rest length against the head.
   EXPECT_EQ(r.accuracy.max_beneath, 0);
