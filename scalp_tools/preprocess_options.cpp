@@ -34,7 +34,7 @@ void add_preprocess_options(CLI::App& cmd, PreprocessOptions& o) {
   cmd.add_option("--omit-depth", o.omit_depth,
                   "With --omit-hidden: depth below the crown, in skull-cap breadths, below which roots go")
       ->check(CLI::Range(0.0, 3.0))->capture_default_str();
-  auto* mask = cmd.add_option("--mask", o.mask, "Scalp mask image in UV space (white = scalp)");
+  auto* mask = cmd.add_option("--mask", o.mask, "Scalp mask image in UV space (white = scalp): PNG, BMP, TGA or PGM/PPM, not JPEG");
   auto* group = cmd.add_option("--scalp-group", o.group, "Scalp = faces of this group or material name")->excludes(mask);
   cmd.add_option("--scalp-face-list", o.face_list, "Scalp = faces listed in this file (indices as inspect counts)")
       ->excludes(mask)->excludes(group);

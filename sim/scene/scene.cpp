@@ -472,7 +472,7 @@ Scene read_scene(const std::filesystem::path& file) {
   json j;
   try {
     j = json::parse(in);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // a syntax error, or a number too large for a double (found by fuzz_scene)
     fail(file, std::string("not valid JSON: ") + e.what());
   }
   return parse_scene(j, file.parent_path(), file.string());

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <fstream>
 
 #include "core/error.h"
@@ -39,6 +40,11 @@ HairStrands read_hair(const std::filesystem::path& path) {
                    " points (" + std::to_string(need) + " bytes with its arrays), but the file has " +
                    std::to_string(file_bytes) + " bytes: " + (need > file_bytes ? "truncated" : "trailing bytes") +
                    " or a wrong header");
+  // Every strand has at least one point, so no more strands than points: without a
+  // segment array a header could claim 10^9 strands in 128 bytes (found by fuzz_hair).
+  if (hairs > points)
+    fail(path, "HAIR header declares " + std::to_string(hairs) + " strands but only " + std::to_string(points) + " points");
+  if (points > std::uint32_t(std::numeric_limits<int>::max())) fail(path, "HAIR file has more than 2^31 points");
   const size_t segments_bytes = arrays & 1 ? 2 * size_t(hairs) : 0;
   bytes.resize(segments_bytes + 12 * size_t(points));  // bounded by the file's size, checked above
   if (!in.read(bytes.data(), std::streamsize(bytes.size()))) fail(path, "cannot read the HAIR file's arrays");

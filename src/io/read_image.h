@@ -1,6 +1,6 @@
 #pragma once
-// Read an image (PNG, JPEG, BMP, TGA, PGM/PPM through stb_image, io/stb_image.cpp)
-// as grey levels, up to 16384 pixels a side.
+// Read an image (PNG, BMP, TGA, PGM/PPM through stb_image, io/stb_image.cpp; not
+// JPEG) as grey levels, up to 16384 pixels a side.
 #include <filesystem>
 #include <vector>
 

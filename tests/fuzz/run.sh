@@ -3,7 +3,7 @@
 # (the fuzz preset's folder) for SECONDS, two at a time (JOBS), on its corpus
 # BUILD/fuzz/corpus/NAME, seeded from fuzz_seeds and the committed
 # regressions/NAME. Caps: 2.5 GiB resident, 1 GiB for one allocation, 10 s
-# for one input. A crash is written to BUILD/fuzz/crashes/NAME/ and the
+# for one input (a slower one is a failure too: libFuzzer's slow-unit). A crash is written to BUILD/fuzz/crashes/NAME/ and the
 # script exits 1 naming it. Prints one line a target (executions, seconds,
 # corpus) and writes them to BUILD/fuzz/summary.tsv.
 set -euo pipefail
@@ -41,7 +41,7 @@ export work here build seconds
 printf '%s\n' "${targets[@]}" | xargs -P "$jobs" -I{} bash -c 'run_one {}' > "$work/summary.tsv"
 status=0
 while IFS=$'\t' read -r t execs secs corpus rc; do
-  crashes=$(ls "$work/crashes/$t" 2>/dev/null | wc -l)
+  crashes=$(ls "$work/crashes/$t" 2>/dev/null | grep -c -E '^(crash|oom|timeout|leak|slow-unit)-' || true)
   printf 'fuzz_%-10s %12s executions in %4s s, corpus %5s inputs, %s crash file(s)\n' "$t" "$execs" "$secs" "$corpus" "$crashes"
   if [ "$rc" != 0 ] || [ "$crashes" != 0 ]; then
     status=1
