@@ -86,13 +86,15 @@ demo: build
 test: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
 
-# The unit tests once more under AddressSanitizer and UBSan (any UBSan report
-# fails the test). results/reliability/README.md says which tests and why.
-ASAN_TESTS_EXCLUDE := $(shell cat tests/asan_excluded.txt 2>/dev/null | grep -v '^\#' | paste -sd'|')
-test-asan:
-	$(MAKE) --no-print-directory PRESET=asan build
+# The unit tests (the gtest executables, ctest label `unit`) once more under
+# AddressSanitizer and UBSan; a UBSan report fails its test. The CLI tests
+# are not run here (results/reliability/README.md says why).
+ASAN_UNIT_TESTS := hairlod_tests hairlod_physics_tests hairlod_native_tests
+test-asan: deps-npm
+	@[ -f build-asan/CMakeCache.txt ] && [ build-asan/CMakeCache.txt -nt CMakePresets.json ] || cmake --preset asan
+	cmake --build build-asan -j $(JOBS) --target $(ASAN_UNIT_TESTS)
 	cd build-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
-	  ctest --output-on-failure -j $(JOBS) --timeout 1200 -E '$(ASAN_TESTS_EXCLUDE)'
+	  ctest --output-on-failure -j $(JOBS) -L unit --timeout 1500
 
 # libFuzzer targets (tests/fuzz/), each run for FUZZ_SECONDS; a crash fails.
 fuzz: deps

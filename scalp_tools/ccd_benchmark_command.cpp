@@ -167,8 +167,7 @@ void add_ccd_benchmark_command(CLI::App& app) {
         {"params", {{"tolerance", o->params.tolerance_m}, {"separation", o->params.separation_m},
                     {"max_boxes", o->params.max_boxes}}},
         {"totals", totals}, {"files", per_file}};
-    write_file_atomically(dir / "results.csv", csv.str());
-    write_file_atomically(dir / "summary.json", summary.dump(2) + "\n");
+    write_files_atomically({{dir / "results.csv", csv.str()}, {dir / "summary.json", summary.dump(2) + "\n"}});
     run_plot("ccd", {(dir / "summary.json").string(), (dir / "speed_vs_false_positives.png").string()});
     std::fprintf(stderr, "ccd-benchmark: wrote %s (results.csv, summary.json, speed_vs_false_positives.png)\n",
                  o->out.c_str());

@@ -89,9 +89,8 @@ void add_compare_collision_command(CLI::App& app) {
         {"dt_s", o->params.dt_s}, {"methods", methods}, {"fcl", fcl}, {"tunnelling", tunnel}};
     std::string jsonl;
     for (const auto& d : s.disagreements) jsonl += d.dump() + "\n";
-    write_file_atomically(dir / "accuracy.csv", csv(s));
-    write_file_atomically(dir / "summary.json", summary.dump(2) + "\n");
-    write_file_atomically(dir / "disagreements.jsonl", jsonl);
+    write_files_atomically({{dir / "accuracy.csv", csv(s)}, {dir / "summary.json", summary.dump(2) + "\n"},
+                            {dir / "disagreements.jsonl", jsonl}});
     run_plot("collision", {(dir / "summary.json").string(), (dir / "speed_vs_accuracy.png").string(),
                            (dir / "tunnelling.png").string()});
     std::fprintf(stderr, "compare-collision: wrote %s (accuracy.csv, summary.json, %zu disagreements, charts)\n",

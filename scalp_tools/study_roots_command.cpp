@@ -75,8 +75,7 @@ void add_study_roots_command(CLI::App& app) {
     std::ostringstream command;
     command << "scalp_tools study-roots --out " << o->out << " --max-level " << o->params.max_level
             << " --synthetic-subdivisions " << o->synthetic_subdivisions << " --seed " << o->params.seed;
-    write_file_atomically(dir / "roots_uniformity.csv", csv(r));
-    write_file_atomically(dir / "summary.json", summary(r, command.str()).dump(2) + "\n");
+    write_files_atomically({{dir / "roots_uniformity.csv", csv(r)}, {dir / "summary.json", summary(r, command.str()).dump(2) + "\n"}});
     run_plot("roots-study", {(dir / "summary.json").string(), (dir / "uniformity.png").string()});
     std::printf("wrote %s/roots_uniformity.csv, summary.json, uniformity.png (%zu rows)\n", o->out.c_str(), r.rows.size());
   });

@@ -67,7 +67,7 @@ target_compile_definitions(hairlod_tests PRIVATE
   HAIRLOD_VALIDATE_GLTF_JS="${CMAKE_CURRENT_SOURCE_DIR}/gltf/validate_gltf.js"
   HAIRLOD_GLTF_VALIDATOR_DIR="${PROJECT_BINARY_DIR}/tools/node_modules/gltf-validator")
 add_dependencies(hairlod_tests synthetic_head)
-gtest_discover_tests(hairlod_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(hairlod_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 # The simulator's physics on its own: linked with nothing but hairlod_physics
 # (Eigen, src/collision, OpenMP) and GoogleTest, so it builds and runs where
@@ -81,13 +81,13 @@ add_executable(hairlod_physics_tests
   sim/physics/test_scalp_contact.cpp
 )
 target_link_libraries(hairlod_physics_tests PRIVATE hairlod_physics GTest::gtest_main hairlod_warnings)
-gtest_discover_tests(hairlod_physics_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(hairlod_physics_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 # The collision headers' exactness in a -march=native build (FMA where the
 # CPU has it), with the -ffp-contract=off that hairlod_collision pins.
 add_executable(hairlod_native_tests src/collision/test_shared_edge_native.cpp)
 target_compile_options(hairlod_native_tests PRIVATE -march=native)
 target_link_libraries(hairlod_native_tests PRIVATE hairlod_collision GTest::gtest_main hairlod_warnings)
-gtest_discover_tests(hairlod_native_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(hairlod_native_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 # `make PRESET=asan test` builds and tests in the preset's own folder (it
 # built build-asan/ and tested build/).

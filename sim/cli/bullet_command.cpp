@@ -91,8 +91,7 @@ void add_bench_bullet_command(CLI::App& bench) {
                               {"ours_largest_stable_dt_s", b.ours_largest_stable_dt_s},
                               {"bullet_largest_stable_dt_s", b.bullet_largest_stable_dt_s}};
     const std::filesystem::path dir(o->out);
-    write_file_atomically(dir / "bullet.json", j.dump(2) + "\n");
-    write_file_atomically(dir / "bullet.md", markdown(b, o->params));
+    write_files_atomically({{dir / "bullet.json", j.dump(2) + "\n"}, {dir / "bullet.md", markdown(b, o->params)}});
     std::fprintf(stderr, "bench bullet: wrote %s/bullet.json, bullet.md\n", o->out.c_str());
   });
 }

@@ -130,8 +130,7 @@ void add_plan_command(CLI::App& app) {
     std::string command = "hairsim plan --scene " + o->scene + " --out " + o->out + " --budget " +
                           std::to_string(o->req.budget) + " --samples " + std::to_string(o->req.samples) +
                           " --regions " + std::to_string(o->req.regions);
-    write_file_atomically(dir / "plan.json", to_json(r, command).dump(2) + "\n");
-    write_file_atomically(dir / "plan.md", markdown(r));
+    write_files_atomically({{dir / "plan.json", to_json(r, command).dump(2) + "\n"}, {dir / "plan.md", markdown(r)}});
     // The three levels at the nearest sample: each level at the guide count that looks closest to all strands.
     const auto nearest = std::min_element(r.samples.begin(), r.samples.end(),
                                           [](const PlanSample& a, const PlanSample& b) { return a.distance_m < b.distance_m; });

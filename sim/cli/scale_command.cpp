@@ -132,8 +132,7 @@ void add_bench_scale_command(CLI::App& bench) {
                               {"bandwidth", to_json(s.bandwidth)}, {"bandwidth_1_thread", to_json(s.bandwidth_1_thread)},
                               {"colliders", colliders}};
     const std::filesystem::path dir(o->out);
-    write_file_atomically(dir / "scale.json", j.dump(2) + "\n");
-    write_file_atomically(dir / "scale.md", markdown(s));
+    write_files_atomically({{dir / "scale.json", j.dump(2) + "\n"}, {dir / "scale.md", markdown(s)}});
     run_plot("scale", {(dir / "scale.json").string(), (dir / "scale.png").string()});
     std::fprintf(stderr, "bench scale: wrote %s/scale.json, scale.md, scale.png\n", o->out.c_str());
   });

@@ -138,8 +138,7 @@ void add_bench_stability_command(CLI::App& bench) {
     const std::filesystem::path dir(o->out);
     const std::string command = "hairsim bench stability --out " + o->out + (o->quick ? " --quick" : "") + " --seed " +
                                 std::to_string(p.seed);
-    write_file_atomically(dir / "stability.csv", csv(r, p));
-    write_file_atomically(dir / "summary.json", summary(r, p, command).dump(2) + "\n");
+    write_files_atomically({{dir / "stability.csv", csv(r, p)}, {dir / "summary.json", summary(r, p, command).dump(2) + "\n"}});
     run_plot("stability", {(dir / "summary.json").string(), (dir / "map.png").string(),
                            (dir / "accuracy_vs_cost.png").string()});
     std::printf("wrote %s/stability.csv, summary.json, map.png, accuracy_vs_cost.png (%zu runs, %.0f s)\n",

@@ -137,9 +137,8 @@ void add_bench_table1_command(CLI::App& bench) {
                                     {"machine", {{"cpu", cpu_model()}, {"hardware_threads", hardware_threads()},
                                                  {"threads_used", table1_threads(o->params)}}},
                                     {"rows", j}};
-    write_file_atomically(dir / "table1.csv", csv(rows));
-    write_file_atomically(dir / "table1.md", markdown(rows));
-    write_file_atomically(dir / "summary.json", summary.dump(2) + "\n");
+    write_files_atomically({{dir / "table1.csv", csv(rows)}, {dir / "table1.md", markdown(rows)},
+                            {dir / "summary.json", summary.dump(2) + "\n"}});
     std::fprintf(stderr, "table1: wrote %s (table1.csv, table1.md, summary.json)\n", o->out.c_str());
   });
 }

@@ -2,6 +2,8 @@
 
 #include <unistd.h>
 
+#include <memory>
+
 #include "core/error.h"
 #include "core/interrupt.h"
 
@@ -42,6 +44,15 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
   AtomicFile out(path);
   out.write(content);
   out.commit();
+}
+
+void write_files_atomically(const std::vector<std::pair<std::filesystem::path, std::string>>& files) {
+  std::vector<std::unique_ptr<AtomicFile>> out;
+  for (const auto& [path, content] : files) {
+    out.push_back(std::make_unique<AtomicFile>(path));
+    out.back()->write(content);
+  }
+  for (auto& f : out) f->commit();  // renames only, no check for an interruption between them
 }
 
 }  // namespace hairlod

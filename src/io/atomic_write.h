@@ -3,12 +3,20 @@
 // failure never leaves a partial file.
 #include <filesystem>
 #include <fstream>
+#include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 namespace hairlod {
 
 // Throws Error naming the path when it cannot be written.
 void write_file_atomically(const std::filesystem::path& path, std::string_view content);
+
+// A command's files that go together (a table and its summary): all written
+// to temporary names first, then all renamed, so an error or an
+// interruption while writing leaves every one of them as it was.
+void write_files_atomically(const std::vector<std::pair<std::filesystem::path, std::string>>& files);
 
 // The same for a file written piece by piece (frames as they are made): the
 // pieces go to a temporary name, commit() renames it into place, and a file

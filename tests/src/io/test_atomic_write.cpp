@@ -10,6 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/error.h"
 #include "support/test_paths.h"
 
 using namespace hairlod;
@@ -50,4 +51,19 @@ TEST(AtomicFile, AnUncommittedFileLeavesThePreviousOutputAndNoTemporary) {
   }
   EXPECT_EQ(contents(path), "previous");
   EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), {}), 1) << "a temporary was left";
+}
+
+TEST(AtomicFile, FilesThatGoTogetherAreAllReplacedOrNone) {
+  const std::filesystem::path dir = test::temp_dir("atomic_group");
+  write_files_atomically({{dir / "table.csv", "old table"}, {dir / "summary.json", "old summary"}});
+  std::ofstream(dir / "not_a_folder") << "a file where the third file's folder would be";
+  EXPECT_THROW(write_files_atomically({{dir / "table.csv", "new table"}, {dir / "summary.json", "new summary"},
+                                       {dir / "not_a_folder" / "plot.png", "png"}}),
+               Error);
+  EXPECT_EQ(contents(dir / "table.csv"), "old table");
+  EXPECT_EQ(contents(dir / "summary.json"), "old summary");
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), {}), 3) << "a temporary was left";
+  write_files_atomically({{dir / "table.csv", "new table"}, {dir / "summary.json", "new summary"}});
+  EXPECT_EQ(contents(dir / "table.csv"), "new table");
+  EXPECT_EQ(contents(dir / "summary.json"), "new summary");
 }
