@@ -93,7 +93,7 @@ ASAN_UNIT_TESTS := hairlod_tests hairlod_physics_tests hairlod_native_tests
 test-asan: deps-npm
 	@[ -f build-asan/CMakeCache.txt ] && [ build-asan/CMakeCache.txt -nt CMakePresets.json ] || cmake --preset asan
 	cmake --build build-asan -j $(JOBS) --target $(ASAN_UNIT_TESTS)
-	cd build-asan && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+	cd build-asan && ASAN_OPTIONS=detect_leaks=1:max_allocation_size_mb=2048 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
 	  ctest --output-on-failure -j $(JOBS) -L unit --timeout 1500
 
 # libFuzzer targets (tests/fuzz/), each run for FUZZ_SECONDS; a crash fails.

@@ -2,19 +2,28 @@
 
 #include <unistd.h>
 
+#include <cerrno>
+#include <cstring>
 #include <memory>
+#include <string>
 
 #include "core/error.h"
 #include "core/interrupt.h"
 
 namespace hairlod {
+namespace {
+
+// Why the last write failed, as the system says (a full disk, a file size limit).
+std::string reason() { return errno ? std::strerror(errno) : "an I/O error"; }
+
+}  // namespace
 
 AtomicFile::AtomicFile(const std::filesystem::path& path) : path_(path), tmp_(path.string() + ".tmp" + std::to_string(::getpid())) {
   std::error_code ec;
   if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path(), ec);
   if (ec) fail(path, "cannot create its folder: " + ec.message());
   out_.open(tmp_, std::ios::binary | std::ios::trunc);
-  if (!out_) fail(path, "cannot write");
+  if (!out_) fail(path, "cannot write (" + reason() + ")");
 }
 
 AtomicFile::~AtomicFile() {
@@ -26,14 +35,16 @@ AtomicFile::~AtomicFile() {
 
 void AtomicFile::write(std::string_view bytes) {
   throw_if_interrupted();
+  errno = 0;
   out_.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  if (!out_) fail(path_, "cannot write");
+  if (!out_) fail(path_, "cannot write (" + reason() + ")");
   size_ += bytes.size();
 }
 
 void AtomicFile::commit() {
+  errno = 0;
   out_.close();
-  if (!out_) fail(path_, "cannot write");
+  if (!out_) fail(path_, "cannot write (" + reason() + ")");
   std::error_code ec;
   std::filesystem::rename(tmp_, path_, ec);
   if (ec) fail(path_, "cannot rename into place: " + ec.message());

@@ -19,14 +19,19 @@ constexpr long long kMaxPixels = 8192LL * 8192;  // an 8K mask; stb_image itself
 // stb_image allocates a PNG's IDAT buffer by the length a chunk claims
 // before reading it, so 40 bytes claiming 1.6 GB allocate 1.6 GB (found by
 // fuzz_mask). Every chunk must fit in the bytes that follow it.
+// And a first IDAT chunk of 0 bytes makes it memcpy to a null buffer
+// (undefined; found by fuzz_mask), so that is refused too.
 void check_png_chunks(const std::string& bytes, const std::filesystem::path& path) {
   size_t at = 8;  // past the signature
+  bool idat = false;
   while (at + 8 <= bytes.size()) {
     const auto* p = reinterpret_cast<const unsigned char*>(bytes.data() + at);
     const std::uint64_t length = (std::uint64_t(p[0]) << 24) | (p[1] << 16) | (p[2] << 8) | p[3];
     const std::string type(bytes.data() + at + 4, 4);
     if (length + 12 > bytes.size() - at)
       fail(path, "PNG chunk '" + type + "' claims " + std::to_string(length) + " bytes, more than the file holds (cut short or corrupt)");
+    if (type == "IDAT" && !idat && length == 0) fail(path, "a PNG whose first image data chunk (IDAT) is empty");
+    idat = idat || type == "IDAT";
     at += 12 + length;
     if (type == "IEND") return;
   }
