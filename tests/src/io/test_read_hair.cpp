@@ -75,7 +75,7 @@ TEST(ReadHair, BadFilesAreRefusedNamingTheFile) {
   expect_refused(hair_file("magic.hair", 1, 2, 2, 24, "HAIX"), "not a HAIR file");
   expect_refused(hair_file("huge.hair", 1, 4000000000u, 2, 24), "but the file has");
   expect_refused(hair_file("nopoints.hair", 1, 2, 1, 26), "no point array");
-  expect_refused(hair_file("segments.hair", 3, 2, 2, 24), "segment counts need more points");
+  expect_refused(hair_file("segments.hair", 3, 2, 2, 24), "declares 3 strands but only 2 points");
   expect_refused(test::temp_dir("hair") / "missing.hair", "cannot open");
 }
 
