@@ -1,7 +1,6 @@
 #include "scalp_tools/frame_options.h"
 
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
 #include "core/error.h"

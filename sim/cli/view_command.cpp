@@ -12,6 +12,7 @@
 
 #include "core/stopwatch.h"
 #include "core/error.h"
+#include "core/interrupt.h"
 #include "geometry/triangle_quality.h"
 #include "io/write_png.h"
 #include "render/bitmap_text.h"
@@ -271,7 +272,8 @@ void run_viewer(const ViewOptions& o) {
   std::vector<Eigen::Vector3f> x;
   LodPrimitives hair;  // rebuilt in place every frame
   FrameReport report;
-  for (int frame = 0; !glfwWindowShouldClose(window.get()) && (o.frames == 0 || frame < o.frames); ++frame) {
+  // Ctrl-C closes the window as its close button does (core/interrupt.h).
+  for (int frame = 0; !glfwWindowShouldClose(window.get()) && !interrupted() && (o.frames == 0 || frame < o.frames); ++frame) {
     const auto frame_start = Clock::now();
     glfwPollEvents();
     if (o.frames > 0) {  // scripted

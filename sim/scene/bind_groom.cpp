@@ -2,10 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <optional>
-#include <nlohmann/json.hpp>
 
 #include "core/error.h"
 #include "core/parallel_for.h"

@@ -2,6 +2,7 @@
 
 #include <signal.h>
 #include <string.h>
+#include <unistd.h>
 
 #include <atomic>
 #include <string>
@@ -16,6 +17,9 @@ void on_signal(int sig) {
     ::signal(sig, SIG_DFL);
     ::raise(sig);
   }
+  static const char note[] =
+      "\nstopping at the next frame, stage or write (outputs stay as they were); signal again to stop at once\n";
+  [[maybe_unused]] const ssize_t n = ::write(2, note, sizeof note - 1);  // async-signal-safe
 }
 
 }  // namespace

@@ -1,9 +1,10 @@
 #pragma once
 // Ctrl-C and kill, handled so that nothing is left half-written. The first
-// SIGINT or SIGTERM only raises a flag: long work checks it between frames,
-// stages and writes (throw_if_interrupted), unwinds (temporary files and
-// staged folders remove themselves) and exits 128 + the signal; a second
-// one ends the process at once. SIGXFSZ (a file over RLIMIT_FSIZE) is
+// SIGINT or SIGTERM raises a flag (and says so on stderr): long work checks
+// it between frames, stages and writes (throw_if_interrupted), unwinds
+// (temporary files and staged folders remove themselves) and exits 128 +
+// the signal; `hairsim view` closes its window. A second one ends the
+// process at once (work that checks nowhere, a benchmark, stops there). SIGXFSZ (a file over RLIMIT_FSIZE) is
 // ignored, so the write fails with an error naming the file instead of
 // killing the process.
 #include "core/error.h"

@@ -67,7 +67,9 @@ std::vector<GlPrimitive> read_glb(const std::filesystem::path& path) {
     if (!prim.attributes.count("POSITION")) fail(path, "mesh '" + mesh.name + "' has no POSITION");
     // glTF's default mode is TRIANGLES (tinygltf says -1 when none is given).
     const int mode = prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
-    if (mode != 0 && mode != 1 && mode != 3 && mode != 4) fail(path, "mesh '" + mesh.name + "': primitive mode " + std::to_string(mode) + " is not read (points, lines, line strip, triangles)");
+    if (mode != 0 && mode != 1 && mode != 3 && mode != 4)
+      fail(path, "mesh '" + mesh.name + "': primitive mode " + std::to_string(mode) +
+                     " is not read (points, lines, line strip, triangles)");
     PrimitiveBuilder b(mesh.name, static_cast<GlMode>(mode));
     std::vector<std::pair<const unsigned char*, size_t>> columns;
     std::vector<int> widths;

@@ -18,29 +18,18 @@
 
 #include "core/error.h"
 #include "fuzz_targets.h"
+#include "support/sanitizers.h"
 
 namespace fs = std::filesystem;
 
 namespace {
-
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kAddressSanitizer = true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-constexpr bool kAddressSanitizer = true;
-#else
-constexpr bool kAddressSanitizer = false;
-#endif
-#else
-constexpr bool kAddressSanitizer = false;
-#endif
 
 // The child's exit status: 0 an object or an Error, 1 another exception, else the signal's.
 int run_in_child(const hairlod::fuzz::FuzzTarget& target, const std::string& bytes) {
   std::fflush(nullptr);
   const pid_t pid = fork();
   if (pid == 0) {
-    if (!kAddressSanitizer) {
+    if (!hairlod::test::kAddressSanitizer) {
       rlimit cap{};
       getrlimit(RLIMIT_AS, &cap);
       std::ifstream status("/proc/self/statm");

@@ -19,6 +19,7 @@
 #include "io/read_groom.h"
 #include "io/read_usc_hair.h"
 #include "io/write_hair.h"
+#include "support/sanitizers.h"
 #include "support/test_paths.h"
 
 using namespace hairlod;
@@ -198,7 +199,7 @@ TEST(GroomFiles, AHugeHeaderIsRefusedWithinASmallAddressSpace) {
     ASSERT_GE(child, 0);
     if (child == 0) {
       const rlimit cap{256u << 20, 256u << 20};
-      setrlimit(RLIMIT_AS, &cap);
+      if (!test::kAddressSanitizer) setrlimit(RLIMIT_AS, &cap);  // ASan: its max_allocation_size_mb
       int code = 3;
       try {
         read_groom(path);
