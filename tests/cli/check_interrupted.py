@@ -81,8 +81,9 @@ def exercise(name, first_cmd, second_cmd, out, limit_bytes):
     scratch = out + "_scratch"
     trial, t = timed([a if a != out else scratch for a in second_cmd])
     check(f"{name}: trial run", trial.returncode == 0, trial.stderr[-400:])
-    fractions = [0.4, 0.8, 0.97]
+    fractions = [0.3, 0.6, 0.9]
     for sig, code in [(signal.SIGINT, 130), (signal.SIGTERM, 143), (signal.SIGKILL, -9)]:
+        stopped = 0
         for f in fractions:
             rc, err = interrupt_at(second_cmd, f * t, sig)
             now = digest(out)
@@ -92,6 +93,7 @@ def exercise(name, first_cmd, second_cmd, out, limit_bytes):
                 before = exercise_reset(first_cmd, out)
                 continue
             check(label, rc == code, err[-300:])
+            stopped += 1
             check(label + ", output as before", now == before or (now is None and sig == signal.SIGKILL),
                   f"{len(now or {})} files, changed")
             if sig != signal.SIGKILL:
@@ -99,6 +101,8 @@ def exercise(name, first_cmd, second_cmd, out, limit_bytes):
                 check(label + ", nothing left beside", leftovers(out) == [], str(leftovers(out)))
             if now is None:
                 before = exercise_reset(first_cmd, out)
+        # A signal that came after the command finished tests nothing: at least one must have stopped it.
+        check(f"{name}: {signal.Signals(sig).name} stopped {stopped} of {len(fractions)} runs", stopped >= 1, "none")
     # A full disk for one file: every write beyond limit_bytes fails (SIGXFSZ ignored, EFBIG).
     def limit():
         resource.setrlimit(resource.RLIMIT_FSIZE, (limit_bytes, limit_bytes))
