@@ -95,8 +95,8 @@ test: build
 # fuzz targets run with it on).
 ASAN_UNIT_TESTS := hairlod_tests hairlod_physics_tests hairlod_native_tests
 ASAN_EXCLUDED := $(shell grep -v '^\#' tests/asan_excluded.txt | sed 's/[.]/[.]/g; s/^/^/; s/$$/$$/' | paste -sd'|')
-test-asan: deps-npm
-	@[ -f build-asan/CMakeCache.txt ] && [ build-asan/CMakeCache.txt -nt CMakePresets.json ] || cmake --preset asan
+test-asan:
+	@$(MAKE) --no-print-directory PRESET=asan configure
 	cmake --build build-asan -j $(JOBS) --target $(ASAN_UNIT_TESTS)
 	cd build-asan && ASAN_OPTIONS=detect_leaks=0:max_allocation_size_mb=2048 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
 	  ctest --output-on-failure -j $(JOBS) -L unit -E '$(ASAN_EXCLUDED)' --timeout 1500
