@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "core/error.h"
-#include "core/interrupt.h"
 #include "core/sha256.h"
 #include "core/version.h"
 #include "geometry/mesh_topology.h"
@@ -154,7 +153,6 @@ void write_package(const std::filesystem::path& dir, const PreprocessResult& r, 
   if (formats.gl_raw) write_gl_raw(staging / package_format::kRawFile, staging / package_format::kRawLayoutFile, prims);
   // The manifest last: a folder with it was written whole.
   write_file_atomically(staging / package_format::kManifestFile, manifest.dump(2) + "\n");
-  throw_if_interrupted();
   out.commit();
 }
 

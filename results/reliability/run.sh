@@ -12,7 +12,7 @@ out=results/reliability
 seconds=${FUZZ_SECONDS:-300}
 
 if [ "$part" != disk ]; then
-  make --no-print-directory fuzz FUZZ_SECONDS="$seconds" JOBS="${JOBS:-2}"
+  make --no-print-directory fuzz FUZZ_SECONDS="$seconds" JOBS="${JOBS:-1}"  # the committed table: one at a time
   {
     printf 'target\texecutions\tseconds\tcorpus\texit\n'
     sort build-fuzz/fuzz/summary.tsv

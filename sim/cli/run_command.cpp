@@ -8,7 +8,6 @@
 #include <optional>
 
 #include "core/error.h"
-#include "core/interrupt.h"
 #include "core/stopwatch.h"
 #include "geometry/triangle_quality.h"
 #include "io/atomic_write.h"
@@ -195,7 +194,6 @@ void run(const RunOptions& o) {
   frames.commit();
   write_file_atomically(dir / "frames.json", index.dump(2) + "\n");
   write_file_atomically(dir / "scene.json", scene_to_json(scene, out.target()).dump(2) + "\n");
-  throw_if_interrupted();
   out.commit();
   std::fprintf(stderr, "hairsim run: %d strands x %d masses, %d frames in %.2f s on up to %d threads (all of them "
                "on %lld frames, one on the others: the faster, as measured), %.3f ms per frame (max %.3f), %zu renders; "

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <cstdint>
 
 #include "core/error.h"
@@ -310,6 +311,14 @@ std::vector<int> strands_by_root(const HairState& s) {
   std::vector<int> order(keyed.size());
   for (size_t k = 0; k < keyed.size(); ++k) order[k] = keyed[k].second;
   return order;
+}
+
+double explicit_spring_limit_s(const HairPhysics& p, double mass_kg) {
+  return std::sqrt(mass_kg / (p.stiffness_n_per_m + 4 * p.bending_n_per_m));
+}
+
+int explicit_spring_substeps(const HairPhysics& p, double mass_kg, double frame_s) {
+  return int(std::ceil(frame_s / (0.8 * explicit_spring_limit_s(p, mass_kg))));
 }
 
 const char* integrator_name(Integrator i) {

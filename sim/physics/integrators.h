@@ -45,6 +45,13 @@ namespace hairlod {
 enum class Integrator { paper, verlet, implicit_euler, xpbd, ftl };
 const char* integrator_name(Integrator i);  // paper, verlet, implicit_euler, xpbd, ftl
 
+// The explicit integrators' (paper, verlet) largest stable step for the
+// springs, sqrt(m / k), k the stretch spring plus four times the bending
+// spring (the stability study's map, results/stability/).
+double explicit_spring_limit_s(const HairPhysics& p, double mass_kg);
+// The substeps a frame of frame_s needs to step at 0.8 of that limit.
+int explicit_spring_substeps(const HairPhysics& p, double mass_kg, double frame_s);
+
 struct StepInputs {
   const HairPhysics* physics = nullptr;
   Eigen::Isometry3d pose0 = Eigen::Isometry3d::Identity(), pose1 = Eigen::Isometry3d::Identity();  // head -> world

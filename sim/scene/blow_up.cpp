@@ -39,22 +39,22 @@ std::string likely_blow_up_cause(const Scene& scene, const HairState& s) {
   const HairPhysics& p = scene.physics;
   const double dt = scene.time.frame_s / scene.time.substeps, m = s.mass_kg;
   const bool explicit_springs = scene.integrator == Integrator::paper || scene.integrator == Integrator::verlet;
-  const double k = p.stiffness_n_per_m + 4 * p.bending_n_per_m;
-  const double spring_limit = std::sqrt(m / k);
+  const double k = p.stiffness_n_per_m + 4 * p.bending_n_per_m;  // as explicit_spring_limit_s, for the message
+  const double spring_limit = explicit_spring_limit_s(p, m);
   const double spring_ratio = explicit_springs ? dt / spring_limit : 0.0;
   const double friction_ratio = p.air_friction_n_s_per_m * dt / m / 2.0;  // explicit damping: c dt / m < 2
-  const double worst = std::max(spring_ratio, friction_ratio);
   char text[400];
-  const int substeps = int(std::ceil(scene.time.substeps * worst * 1.25));
   if (spring_ratio >= 1 && spring_ratio >= friction_ratio) {
     std::snprintf(text, sizeof text,
                   "likely cause: the step %.3g s is %.1fx the %s integrator's spring limit sqrt(m / k) = %.3g s "
                   "(m %.3g kg, k %.3g N/m); use time.substeps >= %d, or the ftl or implicit_euler integrator",
-                  dt, spring_ratio, integrator_name(scene.integrator), spring_limit, m, k, substeps);
+                  dt, spring_ratio, integrator_name(scene.integrator), spring_limit, m, k,
+                  explicit_spring_substeps(p, m, scene.time.frame_s));
   } else if (friction_ratio >= 1) {
     std::snprintf(text, sizeof text,
                   "likely cause: the air friction's c dt / m = %.3g is above 2 (explicit damping overshoots); "
-                  "use time.substeps >= %d or a smaller physics.air_friction_n_s_per_m", 2 * friction_ratio, substeps);
+                  "use time.substeps >= %d or a smaller physics.air_friction_n_s_per_m", 2 * friction_ratio,
+                  int(std::ceil(scene.time.substeps * friction_ratio / 0.8)));
   } else {
     std::snprintf(text, sizeof text,
                   "the step is within the springs' stability limit (%s; step %.3g s against sqrt(m / k) = %.3g s), so "

@@ -32,7 +32,7 @@ PaperFigure paper_figure(int row, int column) {
 
 int paper_substeps(const Table1Params& prm, const HairState& s) {
   if (prm.paper_substeps > 0) return prm.paper_substeps;
-  return int(std::ceil(prm.frame_s / (0.8 * std::sqrt(s.mass_kg / prm.physics.stiffness_n_per_m))));
+  return explicit_spring_substeps(prm.physics, s.mass_kg, prm.frame_s);
 }
 
 Table1Row run_row(const Package& pkg, const Table1Params& prm, int workload, int collisions, bool paper, bool continuous) {

@@ -1,6 +1,6 @@
 #pragma once
 // Read an image (PNG, BMP, TGA, PGM/PPM through stb_image, io/stb_image.cpp; not
-// JPEG) as grey levels, up to 16384 pixels a side.
+// JPEG) as grey levels, at most 8192 x 8192 pixels.
 #include <filesystem>
 #include <vector>
 

@@ -6,6 +6,7 @@
 #include <cerrno>
 
 #include "core/error.h"
+#include "core/interrupt.h"
 
 namespace hairlod {
 namespace {
@@ -58,6 +59,7 @@ StagedFolder::~StagedFolder() {
 }
 
 void StagedFolder::commit() {
+  throw_if_interrupted();  // an interruption that came while writing: keep the previous output
   std::error_code ec;
   const fs::path old = target_.string() + ".old-" + std::to_string(::getpid());
   fs::remove_all(old, ec);

@@ -24,7 +24,7 @@ class StagedFolder {
 
   const std::filesystem::path& dir() const { return staging_; }  // write here
   const std::filesystem::path& target() const { return target_; }
-  void commit();
+  void commit();  // throws Interrupted (core/interrupt.h) rather than commit after a Ctrl-C
 
  private:
   std::filesystem::path target_, staging_;
