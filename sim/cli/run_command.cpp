@@ -26,6 +26,26 @@
 namespace hairlod {
 namespace {
 
+// Masses ended frames beneath the collision surface: why, for the usual causes, and the fix.
+std::string beneath_warning(const Scene& scene, const RunAccuracy& a) {
+  std::string why;
+  if (scene.collision.scalp == ScalpCollision::none)
+    why = "collision.scalp is none (nothing keeps the hair out; swept does)";
+  else if (scene.contact == ContactModel::paper)
+    why = "forces.contact is paper: the paper's response only changes a mass's velocity (its three forces, " +
+          std::string(paper_response_coefficient(scene.physics) == 0 ? "all 0 here" : "set here") +
+          "), so a mass that has gone in stays in; forces.contact: projection puts it back out";
+  else if (scene.collision.scalp != ScalpCollision::swept)
+    why = "the collider is discrete: a mass that crosses its shell within one substep is not seen; "
+          "collision.scalp: swept follows each mass's path";
+  else
+    why = "see the frames' accuracy in frames.json for where and when";
+  return "up to " + std::to_string(a.max_beneath) + " masses ended a frame beneath the " +
+         std::string(collision_surface_name(scene.collision.surface)) + " (" + std::to_string(a.frames_with_beneath) +
+         " frames): " + why;
+}
+
+
 using json = nlohmann::json;
 
 // A bar on a terminal, a line every 10 % otherwise.
@@ -212,6 +232,7 @@ void run(const RunOptions& o) {
   if (hair_export)
     std::fprintf(stderr, "hairsim run: exported %d HAIR files%s\n", hair_export->hair_files(),
                  scene.outputs.usda ? " and hair.usda" : "");
+  if (a.max_beneath > 0) std::fprintf(stderr, "hairsim run: warning: %s\n", beneath_warning(scene, a).c_str());
   if (scene.collision.hair_continuous)
     std::fprintf(stderr, "hairsim run: hair_continuous: %lld segment pairs kept from passing through each other, "
                  "%lld strands carried with the head for a substep, %lld pairs left meeting\n", a.hair_crossings, a.strands_stopped,

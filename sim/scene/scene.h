@@ -99,7 +99,7 @@ inline constexpr CollisionSurface kAllCollisionSurfaces[] = {CollisionSurface::h
 std::string_view collision_surface_name(CollisionSurface v);
 
 struct CollisionSpec {
-  ScalpCollision scalp = ScalpCollision::none;
+  ScalpCollision scalp = ScalpCollision::swept;
   CollisionSurface surface = CollisionSurface::head;
   HairCollision hair = HairCollision::none;
   double hair_tolerance_m = 0.002;  // > 0
@@ -169,8 +169,12 @@ struct Scene {
   HairPhysics physics;
   MotionSpec motion;
   TimeSpec time;
-  Integrator integrator = Integrator::paper;
-  ContactModel contact = ContactModel::paper;
+  // The defaults keep hair at length and outside the head (results/accuracy/); the paper's
+  // integrator and contact response are named choices (a scene with only a package and the
+  // paper's defaults blew up at frame 1; ftl with the paper's response, all three of its forces
+  // 0 by default, left 1 954 of 2 340 masses inside the head).
+  Integrator integrator = Integrator::ftl;
+  ContactModel contact = ContactModel::projection;
   CollisionSpec collision;
   ShellParams shell{0.002, 0.0001};
   OutputsSpec outputs;

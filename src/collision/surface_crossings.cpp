@@ -67,6 +67,11 @@ SurfaceCrossings::SurfaceCrossings(const TriMesh& surface, double cell_m) {
       if (border_vertex[size_t(f[k])]) bits |= 1u << k;
     }
     border_.push_back(bits);
+    if (bits) {
+      const TrianglePlanes& t = planes_[border_.size() - 1];
+      border_edge_m_ = std::max({border_edge_m_, (t.v[1] - t.v[0]).norm(), (t.v[2] - t.v[1]).norm(),
+                                 (t.v[0] - t.v[2]).norm()});
+    }
   }
   if (!boxes.empty()) reach_m_ = 2 * all.sizes().norm();
 }
@@ -120,12 +125,14 @@ int SurfaceCrossings::crossings(const Eigen::Vector3d& p, const Eigen::Vector3d&
 }
 
 bool SurfaceCrossings::beside_border(const Eigen::Vector3d& p) const {
-  if (planes_.empty()) return false;
+  if (planes_.empty() || border_edge_m_ == 0) return false;
   FaceStamps& stamps = FaceStamps::begin_query(planes_.size());
   double best = INFINITY;
   int best_feature = kFace, best_face = -1;
   // Boxes of growing half-width r around p: every face within r of p has its box in the box's cells,
-  // so once the nearest face found is within r it is the nearest.
+  // so once the nearest face found is within r it is the nearest. Once r reaches the longest edge of
+  // a border face, a nearest face farther than r cannot have p within its longest edge: not beside
+  // (the answer without that bound, at a fraction of the cost for a mass deep inside).
   for (double r = 1 / grid_.inv_cell;; r *= 2) {
     Eigen::Vector3i lo, hi;
     if (grid_.cells_of(p.array() - r, p.array() + r, lo, hi))
@@ -142,7 +149,7 @@ bool SurfaceCrossings::beside_border(const Eigen::Vector3d& p) const {
               if (d < best) best = d, best_feature = q.feature, best_face = f;
             }
           }
-    if (best <= r || r > reach_m_) break;
+    if (best <= r || r >= border_edge_m_ || r > reach_m_) break;
   }
   if (best_face < 0 || best_feature == kFace || !(border_[size_t(best_face)] >> best_feature & 1u)) return false;
   const TrianglePlanes& t = planes_[size_t(best_face)];

@@ -52,6 +52,7 @@ class SurfaceCrossings {
   FaceGrid grid_;
   std::vector<unsigned char> border_;  // per face: bit k corner k, bit kEdge + k edge k -> k + 1 on the border
   double reach_m_ = 1;  // longer than any ray inside the surface's box
+  double border_edge_m_ = 0;  // the longest edge of a face with a border edge or vertex (0: closed)
 };
 
 }  // namespace hairlod

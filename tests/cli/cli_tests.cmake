@@ -337,6 +337,18 @@ cli_test(hairsim.blow_up_named 2 "blew up at frame [0-9]+: strand [0-9]+, mass [
          ${HAIRSIM} run --scene ${PKG}/scenes/blow_up.json --out ${PKG}/run_blow_up)
 set_tests_properties(cli.hairsim.blow_up_named PROPERTIES FIXTURES_REQUIRED synthetic_package
                      ENVIRONMENT "EXPECT_ABSENT=${PKG}/run_blow_up")
+# A scene that names only its hair and motion runs with the defaults (ftl, projection, swept): no
+# mass ends a frame inside the head. The paper's contact response with its forces at their
+# defaults (0) lets the hair sink in (1 954 of 2 340 masses in a 2 s run): the run says so and why.
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/cli/scenes/defaults_only.json.in ${PKG}/scenes/defaults_only.json @ONLY)
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/cli/scenes/paper_contact.json.in ${PKG}/scenes/paper_contact.json @ONLY)
+cli_test(hairsim.defaults_keep_hair_outside 0 "at most 0 masses beneath the head \\(0 frames with any\\)" 60
+         ${HAIRSIM} run --scene ${PKG}/scenes/defaults_only.json --out ${PKG}/run_defaults_only)
+cli_test(hairsim.paper_contact_sinking_named 0
+         "warning: up to [1-9][0-9]+ masses ended a frame beneath the head.*forces.contact: projection puts it back out" 60
+         ${HAIRSIM} run --scene ${PKG}/scenes/paper_contact.json --out ${PKG}/run_paper_contact)
+set_tests_properties(cli.hairsim.defaults_keep_hair_outside cli.hairsim.paper_contact_sinking_named
+                     PROPERTIES FIXTURES_REQUIRED synthetic_package)
 add_test(NAME cli.interrupted_writes_leave_the_previous_output
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_interrupted.py ${SCALP} ${HAIRSIM}
                  ${HAIRLOD_SYNTHETIC_HEAD} ${PKG}/interrupted)

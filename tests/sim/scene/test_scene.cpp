@@ -63,7 +63,9 @@ TEST(Scene, OnlyThePackageGivesTheDefaultsAndAnAbsolutePackagePath) {
   EXPECT_EQ(s, expected);
   EXPECT_EQ(s.hair.masses, 80);
   EXPECT_EQ(s.time.frame_s, 1.0 / 30.0);
-  EXPECT_EQ(s.integrator, Integrator::paper);
+  EXPECT_EQ(s.integrator, Integrator::ftl);
+  EXPECT_EQ(s.contact, ContactModel::projection);
+  EXPECT_EQ(s.collision.scalp, ScalpCollision::swept);
   EXPECT_EQ(s.outputs.render_size_px, (std::array<int, 2>{480, 480}));
 }
 

@@ -9,8 +9,11 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
 #include <random>
+#include <set>
 
+#include "geometry/closest_on_triangle.h"
 #include "synth/synthetic_head.h"
 
 using namespace hairlod;
@@ -113,4 +116,53 @@ TEST(SurfaceCrossings, APointBesideAnOpenBorderUnderItsPlaneIsNotBeneath) {
   cube.faces = {{0, 1, 2}, {0, 2, 3}, {4, 6, 5}, {4, 7, 6}, {0, 4, 5}, {0, 5, 1}, {1, 5, 6}, {1, 6, 2},
                 {2, 6, 7}, {2, 7, 3}, {3, 7, 4}, {3, 4, 0}};
   EXPECT_FALSE(SurfaceCrossings(cube).beside_border(beside));
+}
+
+// beside_border against every face tried in turn, on points deep inside, near and far outside the
+// open sphere and the cap (its search stops at the longest border face's edge: a mass deep in the
+// head used to widen the search to the whole head, 105 ms a frame for 2 340 masses inside).
+TEST(SurfaceCrossings, BesideBorderIsTheBruteForceAnswer) {
+  for (const auto& [m, cell_m] : {std::pair{sphere(-0.6), 0.0}, std::pair{sphere(0.3), 0.0}, std::pair{sphere(0.3), 0.001}}) {
+    const SurfaceCrossings s(m, cell_m);  // 1 mm cells: the search widens several times before its bound
+    std::vector<char> border(m.faces.size(), 0);
+    std::map<std::pair<int, int>, int> uses;
+    for (const auto& f : m.faces)
+      for (int k = 0; k < 3; ++k) ++uses[std::minmax(f[k], f[(k + 1) % 3])];
+    std::set<int> border_vertices;
+    for (const auto& f : m.faces)
+      for (int k = 0; k < 3; ++k)
+        if (uses[std::minmax(f[k], f[(k + 1) % 3])] == 1) border_vertices.insert(f[k]), border_vertices.insert(f[(k + 1) % 3]);
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(-0.2, 0.2);
+    const std::vector<int> rim(border_vertices.begin(), border_vertices.end());
+    int beside = 0;
+    for (int n = 0; n < 4000; ++n) {
+      // Half anywhere in the box, half within 2 cm of a border vertex.
+      const Eigen::Vector3d p = n % 2 ? Eigen::Vector3d(u(rng), u(rng), u(rng))
+                                      : Eigen::Vector3d(m.vertices[size_t(rim[size_t(rng()) % rim.size()])] +
+                                                        0.1 * Eigen::Vector3d(u(rng), u(rng), u(rng)));
+      // The verdict of each face nearest p (several tie at a shared vertex, each with its own longest
+      // edge; the class takes the first it finds): compared only where they agree.
+      std::vector<std::pair<double, bool>> verdicts;  // distance, beside by this face
+      double best = INFINITY;
+      for (const auto& f : m.faces) {
+        const Eigen::Vector3d &a = m.vertices[size_t(f[0])], &b = m.vertices[size_t(f[1])], &c = m.vertices[size_t(f[2])];
+        const Closest q = closest_on_triangle(p, a, b, c);
+        const double d = (q.point - p).norm();
+        bool on_border = false;
+        if (q.feature < kEdge) on_border = border_vertices.count(f[q.feature]) > 0;
+        else if (q.feature < kFace) on_border = uses[std::minmax(f[q.feature - kEdge], f[(q.feature - kEdge + 1) % 3])] == 1;
+        verdicts.push_back({d, on_border && d <= std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()})});
+        best = std::min(best, d);
+      }
+      int yes = 0, tied = 0;
+      for (const auto& [d, v] : verdicts)
+        if (d <= best + 1e-12) ++tied, yes += v;
+      if (yes != 0 && yes != tied) continue;
+      const bool expected = yes > 0;
+      beside += expected;
+      ASSERT_EQ(s.beside_border(p), expected) << p.transpose() << " at " << best;
+    }
+    EXPECT_GT(beside, 100);
+  }
 }
