@@ -11,6 +11,7 @@ add_library(hairlod_physics STATIC
   physics/accuracy.cpp
   physics/block_band.cpp
   physics/contact_passes.cpp
+  physics/hair_support.cpp
   physics/forces.cpp
   physics/hair_contact.cpp
   physics/hair_crossings.cpp

@@ -39,9 +39,12 @@ for ax, (key, label) in zip(axes, [("max_stretch_pct", "max stretch, % (target <
                                    ("under_tolerance_pct", "pairs left under tolerance, % of found (target <= 1)")]):
     for i, sc in enumerate(scenes):
         mine = [r for r in rows if r["scene"] == sc]
-        kept = [r for r in mine if r["variant"] != "before"]
+        kept = [r for r in mine if r["variant"] == "kept" or r["variant"].startswith("passes_")]
+        held = [r for r in mine if r["variant"].startswith("held_")]
         ax.plot([r["ms_per_frame"] for r in kept], [r[key] for r in kept], "o-", color=f"C{i}", label=f"{sc}: kept, "
                 "then 4, 16, 64 passes")
+        ax.plot([r["ms_per_frame"] for r in held], [r[key] for r in held], "s--", color=f"C{i}", mfc="none",
+                label=f"{sc}: held (support, 8 sweeps) + 4, 16, 64 passes")
         for r in mine:
             if r["variant"] == "before":
                 ax.scatter(r["ms_per_frame"], r[key], marker="x", color=f"C{i}", s=60, label=f"{sc}: before")
@@ -54,7 +57,8 @@ for ax, (key, label) in zip(axes, [("max_stretch_pct", "max stretch, % (target <
     ax.set_title(label, fontsize=9)
     ax.grid(alpha=0.3)
 axes[0].legend(fontsize=7)
-fig.suptitle("Accuracy against cost: before issue 19 (x), lengths kept, then at most 4, 16 and 64 contact passes")
+fig.suptitle("Accuracy against cost: before issue 19 (x), lengths kept, then at most 4, 16 and 64 contact passes, "
+             "without and with hair held on hair")
 fig.tight_layout()
 fig.savefig(os.path.join(dst, "accuracy_vs_cost.png"), dpi=110)
 for r in rows:

@@ -7,7 +7,8 @@
   violent     the scan's package, 1000 strands x 80 masses, shake 60 deg at 3 Hz, the whole head
 
 Variants: before (keep_lengths false: ftl's scalp response pushed along the normal, as before issue 19),
-kept (keep_lengths true, the default), and kept with 4, 16 and 64 contact passes at most.
+kept (keep_lengths true, the default), kept with 4, 16 and 64 contact passes at most, and those
+with hair held on hair (hair_support: 8 sweeps before each substep).
 results/stability/contact.py imports scenes() for its integrators.
 """
 import json, os, sys
@@ -33,17 +34,19 @@ def scenes(top):
     return {"demo": demo, "table1": table1, "violent": violent}
 
 
-VARIANTS = {"before": (False, 0), "kept": (True, 0), "passes_4": (True, 4), "passes_16": (True, 16),
-            "passes_64": (True, 64)}
+# name: (keep_lengths, contact_passes, hair_support sweeps)
+VARIANTS = {"before": (False, 0, 0), "kept": (True, 0, 0), "passes_4": (True, 4, 0), "passes_16": (True, 16, 0),
+            "passes_64": (True, 64, 0), "held_4": (True, 4, 8), "held_16": (True, 16, 8), "held_64": (True, 64, 8)}
 
 if __name__ == "__main__":
     top = sys.argv[1] if len(sys.argv) > 1 else "."
     out = os.path.join(top, "build", "accuracy")
     os.makedirs(out, exist_ok=True)
     for name, scene in scenes(top).items():
-        for v, (keep, passes) in VARIANTS.items():
+        for v, (keep, passes, support) in VARIANTS.items():
             s = json.loads(json.dumps(scene))
             s["collision"]["keep_lengths"], s["collision"]["contact_passes"] = keep, passes
+            s["collision"]["hair_support"] = support
             s.setdefault("outputs", {})["render_frames"] = []
             json.dump(s, open(os.path.join(out, f"{name}_{v}.json"), "w"), indent=1)
             print(f"{name}_{v}")

@@ -247,8 +247,10 @@ int ftl_strands(HairState& s, const StepInputs& in, StepScratch& w, const int* s
       // too (at the end pose) and the mass turned about its parent onto the
       // contact plane (keep_lengths) or moved out along the normal by its depth.
       Vec3 surface, normal;
+      if (collide) w.contact_normal[i].setZero();
       if (!collide || !in.scalp->reached(poses, w.x_prev[i], s.x[i], surface, normal)) continue;
       ++contacts;
+      w.contact_normal[i] = normal;
       put_outside(surface, normal, predicted[i]);
       s.x[i] = restore(i);
       if (in.keep_lengths) keep_mass_outside(*in.scalp, end_poses, s, i);
@@ -273,6 +275,7 @@ StepStats ftl_step(HairState& s, const StepInputs& in, StepScratch& w) {
   }
   w.x_prev.resize(s.x.size());
   w.predicted.resize(s.x.size());
+  w.contact_normal.resize(s.x.size(), Vec3::Zero());
   const ScalpContact::StepPoses poses(in.pose0, in.pose1), end_poses(in.pose1, in.pose1);
   constexpr int kBlock = 4;  // strands in lockstep
   const int strands = s.strands(), blocks = (strands + kBlock - 1) / kBlock;

@@ -77,6 +77,9 @@ struct StepStats {
 struct StepScratch {
   std::vector<Eigen::Vector3d> f, x_prev, a_prev, v_now, predicted;
   std::vector<int> strand_order;  // ftl: strands_by_root, made at the first step
+  // ftl with projection contact: per mass, the outward normal of the step's scalp contact (world
+  // frame), zero where the mass did not touch.
+  std::vector<Eigen::Vector3d> contact_normal;
   std::vector<double> lambda;  // xpbd: per segment
   BlockBand band;              // implicit Euler: one strand's system
   Eigen::VectorXd rhs;

@@ -330,6 +330,11 @@ const Key<Scene> kCollisionKeys[] = {
         "after each substep, at most this many rounds of the step's hair pairs pushed apart and lengths "
         "restored from the roots with the scalp kept outside, instead of the hair response before the step "
         "(sim/physics/contact_passes.h); 0: none"),
+    key<&Scene::collision, &CollisionSpec::hair_support>(
+        "hair_support", "", closed(0, 200),
+        "before each substep, this many Gauss-Seidel sweeps over the close hair pairs hold hair lying on hair "
+        "up against the step's gravity, the last step's scalp contacts holding the lowest layer "
+        "(sim/physics/hair_support.h); 0: none"),
     key<&Scene::collision, &CollisionSpec::hair_continuous>(
         "hair_continuous", "", kAnyFinite,
         "last in each substep, every segment's sweep against the other strands' by edge-edge CCD: a strand "

@@ -8,7 +8,8 @@
 // takes one step of the integrator with its scalp contacts. With
 // contact_passes > 0 the response before the step is not run: the step's
 // own hair pairs are solved after it, with the lengths, in up to that many
-// rounds (contact_passes.h). With hair_continuous, last, every mass's move in
+// rounds (contact_passes.h). With hair_support > 0, first, hair lying on hair
+// is held up against the step's gravity (hair_support.h). With hair_continuous, last, every mass's move in
 // the substep is checked against the other strands' (hair_crossings.h).
 #include <functional>
 #include <optional>
@@ -30,6 +31,7 @@ struct StepperSetup {
   double hair_tolerance_m = 0.002;
   bool hair_once_per_frame = false;  // the paper's Table 1 timing: hair-hair once a frame, before its substeps
   int contact_passes = 0;  // after each substep: up to this many rounds of hair contacts and lengths (contact_passes.h)
+  int hair_support = 0;    // before each substep: sweeps holding hair on hair against its gravity (hair_support.h)
   bool hair_continuous = false;  // last in each substep: no strand passes through another (hair_crossings.h)
 };
 

@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "sim/physics/contact_passes.h"
+#include "sim/physics/hair_support.h"
 
 using namespace hairlod;
 
@@ -160,4 +161,44 @@ TEST(HairContact, ContactPassesSeparateLayeredStrandsAndKeepTheirLengths) {
     if (!s.is_root(i)) {
       EXPECT_NEAR((s.x[i] - s.x[i - 1]).norm(), 0.003, 1e-12) << i;
     }
+}
+
+// Hair resting on hair (sim/physics/hair_support.h): three strands' masses stacked 2 mm apart above
+// a mass on the scalp (its last step's contact normal +Y), everything still. Without support the
+// step's gravity would move each by g dt^2 (2.7 mm at 1/60 s) into the one below; with enough sweeps
+// the stack is held: every supported speed v + dt g is upward or still, to a thousandth of g dt. One
+// sweep is not enough, so the sweeps are what hold it. A pair 1 mm beyond the tolerance may close
+// by that gap in the step, no more.
+TEST(HairSupport, SweepsHoldAStackOnTheScalpAgainstTheStepsGravity) {
+  HairPhysics p;
+  StepInputs in;
+  in.physics = &p, in.dt = 1.0 / 60;
+  const double g_dt = p.gravity_mps2 * in.dt;
+  const auto stack = [&](double top_gap_m) {
+    HairState s;
+    s.masses_per_strand = 2, s.rest_length_m = 0.01, s.mass_kg = 1e-5;
+    for (int k = 0; k < 4; ++k) {
+      const double y = 0.002 * k + (k == 3 ? top_gap_m : 0);
+      const Eigen::Vector3d root(0.01 * (k + 1), y, 0);  // roots beside the stack, never a pair with it
+      s.root_head.push_back(root), s.normal_head.push_back(Eigen::Vector3d::UnitY());
+      s.x.push_back(root), s.x.push_back(Eigen::Vector3d(0, y, 0));
+    }
+    s.v.assign(s.x.size(), Eigen::Vector3d::Zero());
+    return s;
+  };
+  StepScratch last;
+  last.contact_normal.assign(8, Eigen::Vector3d::Zero());
+  last.contact_normal[1] = Eigen::Vector3d::UnitY();  // the lowest mass touched the scalp
+  const auto supported = [&](HairState s, int sweeps) {
+    const std::vector<ClosePair> pairs = find_close_pairs(s, BroadPhase::exhaustive, 1.5 * 0.002 + 1e-9, 1);
+    support_hair(s, in, pairs, 0.002, sweeps, &last);
+    std::vector<double> vy;
+    for (int k = 0; k < 4; ++k) vy.push_back(s.v[size_t(2 * k + 1)].y() - g_dt);  // the step's speed
+    return vy;
+  };
+  for (const double vy : supported(stack(0), 40)) EXPECT_GT(vy, -1e-3 * g_dt);
+  EXPECT_LT(supported(stack(0), 1)[3], -0.1 * g_dt);
+  // The top mass 1 mm beyond the tolerance from the one below: it may fall that gap in the step, no further.
+  const std::vector<double> gap = supported(stack(0.001), 40);
+  EXPECT_NEAR(gap[3], -0.001 / in.dt, 1e-3 * g_dt);
 }
