@@ -11,10 +11,10 @@ add_library(hairlod_physics STATIC
   physics/accuracy.cpp
   physics/block_band.cpp
   physics/contact_passes.cpp
-  physics/hair_support.cpp
   physics/forces.cpp
   physics/hair_contact.cpp
   physics/hair_crossings.cpp
+  physics/hair_support.cpp
   physics/integrators.cpp
   physics/rest_shape.cpp
   physics/scalp_contact.cpp

@@ -45,7 +45,6 @@ std::string beneath_warning(const Scene& scene, const RunAccuracy& a) {
          " frames): " + why;
 }
 
-
 using json = nlohmann::json;
 
 // A bar on a terminal, a line every 10 % otherwise.

@@ -2,8 +2,9 @@
 // Hair resting on hair, before a step: the speed each mass would move by in
 // the step, v + dt g, loses its closing part along every close pair's join,
 // but for the gap the pair has left to the tolerance (Gauss-Seidel sweeps
-// over the pairs; a root does not move), and a mass the last step found on
-// the scalp loses its speed into the scalp. Enough sweeps carry the head's
+// over the pairs), and a mass the last step found on the scalp loses its
+// speed into the scalp (its contact normal then, not the head's pose now);
+// neither it nor a root gives to a pair. Enough sweeps carry the head's
 // support up through the layers of hair lying on it, so the step does not
 // press them into each other by its gravity (g dt^2: 2.7 mm at 1/60 s,
 // beyond the 2 mm tolerance). v is left so that the step, which adds dt g

@@ -25,7 +25,8 @@ FrameStats Stepper::substep(HairState& s) {
   if (setup_.hair_continuous) start_ = s.x;
   if (!setup_.hair_once_per_frame && !passes) out.hair_pairs = hair_contacts(s);
   if (setup_.hair_support > 0 && setup_.hair) {
-    const std::vector<ClosePair> near = find_close_pairs(s, *setup_.hair, kPairReach * setup_.hair_tolerance_m, in.threads);
+    const std::vector<ClosePair> near =
+        find_close_pairs(s, *setup_.hair, kPairReach * setup_.hair_tolerance_m, in.threads);
     support_hair(s, in, near, setup_.hair_tolerance_m, setup_.hair_support, &scratch_);
   }
   out.scalp_contacts = step(setup_.integrator, s, in, scratch_).scalp_contacts;

@@ -8,9 +8,10 @@
 // takes one step of the integrator with its scalp contacts. With
 // contact_passes > 0 the response before the step is not run: the step's
 // own hair pairs are solved after it, with the lengths, in up to that many
-// rounds (contact_passes.h). With hair_support > 0, first, hair lying on hair
-// is held up against the step's gravity (hair_support.h). With hair_continuous, last, every mass's move in
-// the substep is checked against the other strands' (hair_crossings.h).
+// rounds (contact_passes.h). With hair_support > 0, first, hair lying on
+// hair is held up against the step's gravity (hair_support.h). With
+// hair_continuous, last, every mass's move in the substep is checked against
+// the other strands' (hair_crossings.h).
 #include <functional>
 #include <optional>
 
