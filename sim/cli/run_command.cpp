@@ -33,7 +33,10 @@ std::string beneath_warning(const Scene& scene, const RunAccuracy& a) {
     why = "collision.scalp is none (nothing keeps the hair out; swept does)";
   else if (scene.contact == ContactModel::paper)
     why = "forces.contact is paper: the paper's response only changes a mass's velocity (its three forces, " +
-          std::string(paper_response_coefficient(scene.physics) == 0 ? "all 0 here" : "set here") +
+          std::string(scene.physics.scalp_friction_n_s_per_m == 0 && scene.physics.scalp_absorption_n_s_per_m == 0 &&
+                              scene.physics.scalp_repulsion_n_s_per_m == 0
+                          ? "all 0 here"
+                          : "set here") +
           "), so a mass that has gone in stays in; forces.contact: projection puts it back out";
   else if (scene.collision.scalp != ScalpCollision::swept)
     why = "the collider is discrete: a mass that crosses its shell within one substep is not seen; "

@@ -316,8 +316,10 @@ std::vector<int> strands_by_root(const HairState& s) {
   return order;
 }
 
+double explicit_spring_stiffness(const HairPhysics& p) { return p.stiffness_n_per_m + 4 * p.bending_n_per_m; }
+
 double explicit_spring_limit_s(const HairPhysics& p, double mass_kg) {
-  return std::sqrt(mass_kg / (p.stiffness_n_per_m + 4 * p.bending_n_per_m));
+  return std::sqrt(mass_kg / explicit_spring_stiffness(p));
 }
 
 int explicit_spring_substeps(const HairPhysics& p, double mass_kg, double frame_s) {

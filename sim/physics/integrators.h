@@ -49,6 +49,7 @@ const char* integrator_name(Integrator i);  // paper, verlet, implicit_euler, xp
 // springs, sqrt(m / k), k the stretch spring plus four times the bending
 // spring (the stability study's map, results/stability/).
 double explicit_spring_limit_s(const HairPhysics& p, double mass_kg);
+double explicit_spring_stiffness(const HairPhysics& p);  // that k, N/m
 // The substeps a frame of frame_s needs to step at 0.8 of that limit.
 int explicit_spring_substeps(const HairPhysics& p, double mass_kg, double frame_s);
 

@@ -39,7 +39,7 @@ std::string likely_blow_up_cause(const Scene& scene, const HairState& s) {
   const HairPhysics& p = scene.physics;
   const double dt = scene.time.frame_s / scene.time.substeps, m = s.mass_kg;
   const bool explicit_springs = scene.integrator == Integrator::paper || scene.integrator == Integrator::verlet;
-  const double k = p.stiffness_n_per_m + 4 * p.bending_n_per_m;  // as explicit_spring_limit_s, for the message
+  const double k = explicit_spring_stiffness(p);
   const double spring_limit = explicit_spring_limit_s(p, m);
   const double spring_ratio = explicit_springs ? dt / spring_limit : 0.0;
   const double friction_ratio = p.air_friction_n_s_per_m * dt / m / 2.0;  // explicit damping: c dt / m < 2

@@ -11,6 +11,10 @@
 namespace hairlod {
 namespace {
 
+double longest_edge(const TrianglePlanes& t) {
+  return std::max({(t.v[1] - t.v[0]).norm(), (t.v[2] - t.v[1]).norm(), (t.v[0] - t.v[2]).norm()});
+}
+
 // Per thread, the query that last tested each face: a fresh stamp per query, and the count only
 // rises, so a stamp left by another query (or another surface) never matches this one. True the
 // first time face f is offered to the current query.
@@ -67,11 +71,7 @@ SurfaceCrossings::SurfaceCrossings(const TriMesh& surface, double cell_m) {
       if (border_vertex[size_t(f[k])]) bits |= 1u << k;
     }
     border_.push_back(bits);
-    if (bits) {
-      const TrianglePlanes& t = planes_[border_.size() - 1];
-      border_edge_m_ = std::max({border_edge_m_, (t.v[1] - t.v[0]).norm(), (t.v[2] - t.v[1]).norm(),
-                                 (t.v[0] - t.v[2]).norm()});
-    }
+    if (bits) border_edge_m_ = std::max(border_edge_m_, longest_edge(planes_[border_.size() - 1]));
   }
   if (!boxes.empty()) reach_m_ = 2 * all.sizes().norm();
 }
@@ -152,8 +152,7 @@ bool SurfaceCrossings::beside_border(const Eigen::Vector3d& p) const {
     if (best <= r || r >= border_edge_m_ || r > reach_m_) break;
   }
   if (best_face < 0 || best_feature == kFace || !(border_[size_t(best_face)] >> best_feature & 1u)) return false;
-  const TrianglePlanes& t = planes_[size_t(best_face)];
-  return best <= std::max({(t.v[1] - t.v[0]).norm(), (t.v[2] - t.v[1]).norm(), (t.v[0] - t.v[2]).norm()});
+  return best <= longest_edge(planes_[size_t(best_face)]);
 }
 
 bool SurfaceCrossings::beneath(const Eigen::Vector3d& p, const Eigen::Vector3d& centre) const {
