@@ -5,8 +5,10 @@
 // little apart can be pushed together by a neighbour's correction, so it is
 // watched too); then up to `passes` rounds of
 //   1. every watched pair closer than the tolerance pushed apart to
-//      (1 + kPairMargin) x the tolerance (push_apart, hair_contact.h: half
-//      each, a root does not move), then
+//      (1 + kPairMargin) x the tolerance, across the two strands
+//      (push_apart, hair_contact.h: half each, a root does not move; the
+//      pair's offset along the strands is kept, so a push does not slide a
+//      strand's tail along its neighbour), then
 //   2. each strand a push moved restored from its first moved mass outwards:
 //      each mass back at rest length from its parent, towards where it is,
 //      kept outside the scalp at that length (keep_outside_at_length, the

@@ -1,6 +1,7 @@
 #include "sim/physics/hair_contact.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "core/parallel_for.h"
 
@@ -21,10 +22,29 @@ void paper_response(HairState& s, const HairPhysics& p, const std::vector<CloseP
     if (!s.is_root(size_t(i))) s.v[size_t(i)] *= c * dt / s.mass_kg;  // zeroed, then the force for one step
 }
 
+// The unit tangent of mass i's strand (from the mass before it to the one
+// after, at a root or a tip from the mass itself).
+Eigen::Vector3d strand_tangent(const HairState& s, size_t i) {
+  const size_t n = size_t(s.masses_per_strand), base = i / n * n;
+  const Eigen::Vector3d t = s.x[i + 1 < base + n ? i + 1 : i] - s.x[i > base ? i - 1 : i];
+  const double len = t.norm();
+  return len > 0 ? Eigen::Vector3d(t / len) : Eigen::Vector3d::Zero();
+}
+
+// d less its part along unit tangents a and b (the plane they span, or the
+// line when they are within a milliradian of parallel): the part of a
+// pair's join across both strands.
+Eigen::Vector3d across_strands(const Eigen::Vector3d& d, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  Eigen::Vector3d out = d - d.dot(a) * a;
+  const Eigen::Vector3d e = b - b.dot(a) * a;
+  if (e.squaredNorm() > 1e-6) out -= out.dot(e) / e.squaredNorm() * e;
+  return out;
+}
+
 }  // namespace
 
 void push_apart(HairState& s, const std::vector<ClosePair>& pairs, double tolerance_m, const StepInputs& in,
-                bool velocities, std::vector<int>* moved_out, double push_to_m) {
+                bool velocities, std::vector<int>* moved_out, double push_to_m, bool across) {
   const double target = std::max(push_to_m, tolerance_m);
   // Each moved mass's position before the pushes, kept for the scalp test.
   thread_local std::vector<Eigen::Vector3d> before;
@@ -43,8 +63,15 @@ void push_apart(HairState& s, const std::vector<ClosePair>& pairs, double tolera
     for (const size_t k : {i, j})
       if (!s.is_root(k) && !is_moved[k]) is_moved[k] = 1, before[k] = s.x[k], moved.push_back(int(k));
     // Two masses at one point part along X (any fixed way: they must part).
-    const Eigen::Vector3d u = len > 0 ? Eigen::Vector3d(d / len) : Eigen::Vector3d::UnitX();
-    const double push = (target - len) / (wi + wj);
+    Eigen::Vector3d u = len > 0 ? Eigen::Vector3d(d / len) : Eigen::Vector3d::UnitX();
+    double push = (target - len) / (wi + wj);
+    if (across && len > 0) {
+      // The offset along the strands kept, the part across them lengthened
+      // until the join is at the target (target > len > the offset's length).
+      const Eigen::Vector3d side = across_strands(d, strand_tangent(s, i), strand_tangent(s, j));
+      const double p = side.norm();
+      if (p > 1e-3 * len) u = side / p, push = (std::sqrt(target * target - (len * len - p * p)) - p) / (wi + wj);
+    }
     s.x[i] -= wi * push * u;
     s.x[j] += wj * push * u;
     if (!velocities) continue;

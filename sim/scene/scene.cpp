@@ -327,8 +327,8 @@ const Key<Scene> kCollisionKeys[] = {
         "contact plane at rest length (false: pushed out along the normal, stretching the segment)"),
     key<&Scene::collision, &CollisionSpec::contact_passes>(
         "contact_passes", "", closed(0, 200),
-        "after each substep, at most this many rounds of the step's hair pairs pushed apart and lengths "
-        "restored from the roots with the scalp kept outside, instead of the hair response before the step "
+        "after each substep, at most this many rounds of the step's hair pairs pushed apart across their strands and "
+        "lengths restored from the roots with the scalp kept outside, instead of the hair response before the step "
         "(sim/physics/contact_passes.h); 0: none"),
     key<&Scene::collision, &CollisionSpec::hair_support>(
         "hair_support", "", closed(0, 200),

@@ -110,6 +110,25 @@ void radix_sort(std::vector<Entry>& e, std::vector<Entry>& tmp, int bits) {
   }
 }
 
+// The pairs in (i, j) order, as std::sort would leave them: LSD radix sort
+// by j then i, 11 bits a pass (indices < 2^bits): four passes for up to 2^22
+// masses. std::sort took 6 % of a held demo run's samples, a quarter of its
+// broad phase (perf, one thread).
+void sort_pairs(std::vector<ClosePair>& pairs, int bits) {
+  constexpr int kDigit = 11, kBuckets = 1 << kDigit;
+  thread_local std::vector<ClosePair> tmp;
+  tmp.resize(pairs.size());
+  for (const bool by_i : {false, true})
+    for (int shift = 0; shift < bits; shift += kDigit) {
+      const auto digit = [&](const ClosePair& p) { return ((by_i ? p.i : p.j) >> shift) & (kBuckets - 1); };
+      int start[kBuckets + 1] = {};
+      for (const ClosePair& p : pairs) ++start[digit(p) + 1];
+      for (int b = 0; b < kBuckets; ++b) start[b + 1] += start[b];
+      for (const ClosePair& p : pairs) tmp[size_t(start[digit(p)]++)] = p;
+      pairs.swap(tmp);
+    }
+}
+
 struct Rows {
   std::uint64_t start[5], len[5];  // each forward row's first key relative to the cell's, and its length
 };
@@ -211,7 +230,7 @@ void uniform_grid(const StrandSet& set, double tol, Close& close, std::vector<Cl
       close.tests += tests[size_t(c)];
     }
   }
-  std::sort(out.begin(), out.end());
+  sort_pairs(out, std::bit_width(unsigned(n)));
 }
 
 }  // namespace

@@ -108,6 +108,40 @@ TEST(HairContact, AContactPushesAndNeverPullsAPairThatIsAlreadyApart) {
   EXPECT_EQ(s.v, before.v);
 }
 
+// Two straight strands side by side along Y, 1.5 mm apart in X, the second's
+// masses 1 mm lower: along their join a pushed pair also slides along the
+// strands (the join leans 34 deg off X), and the length restoration after
+// it carries that slide to the whole tail. Across the strands the pair
+// parts in X alone, to the target, half each, its 1 mm offset kept.
+TEST(HairContact, AnAcrossPushPartsSideBySideStrandsSidewaysOnly) {
+  HairState s;
+  s.masses_per_strand = 4, s.rest_length_m = 0.003, s.mass_kg = 1e-5;
+  for (int k = 0; k < 2; ++k) {
+    const Eigen::Vector3d root(0.0015 * k, -0.001 * k, 0);
+    s.root_head.push_back(root), s.normal_head.push_back(Eigen::Vector3d::UnitY());
+    for (int m = 0; m < 4; ++m) s.x.push_back(root - m * 0.003 * Eigen::Vector3d::UnitY());
+  }
+  s.v.assign(s.x.size(), Eigen::Vector3d::Zero());
+  const HairState before = s;
+  StepInputs in;
+  HairState along = s;
+  push_apart(along, {{2, 6}}, 0.002, in, false, nullptr, 0.0021);
+  const double len = std::hypot(0.0015, 0.001);
+  EXPECT_NEAR((along.x[2] - before.x[2]).y(), 0.5 * (0.0021 - len) * 0.001 / len, 1e-15) << "slid along the strands";
+  push_apart(s, {{2, 6}}, 0.002, in, false, nullptr, 0.0021, true);
+  EXPECT_NEAR((s.x[6] - s.x[2]).norm(), 0.0021, 1e-15);
+  for (const size_t i : {size_t(2), size_t(6)}) {
+    EXPECT_EQ(s.x[i].y(), before.x[i].y()) << i;
+    EXPECT_EQ(s.x[i].z(), before.x[i].z()) << i;
+  }
+  EXPECT_NEAR(s.x[2].x() - before.x[2].x(), -(s.x[6].x() - before.x[6].x()), 1e-18);  // half each
+  // A pair on one line along both strands has no part across them: it parts along its join.
+  HairState line = before;
+  line.x[6] = line.x[2] - Eigen::Vector3d(0, 0.001, 0);
+  push_apart(line, {{2, 6}}, 0.002, in, false, nullptr, 0.0021, true);
+  EXPECT_NEAR((line.x[6] - line.x[2]).norm(), 0.0021, 1e-15);
+}
+
 // Three tips in a row 0.5 and 0.75 mm apart: one pass of pushes leaves a
 // pair under the tolerance; more passes over the same pairs (positions
 // only) bring every pair to it. On the way two tips meet at one point
