@@ -52,7 +52,8 @@ PassesStats contact_and_length_passes(HairState& s, const StepInputs& in, BroadP
   std::vector<int> moved, touched;
   std::vector<size_t> first(size_t(s.strands()), SIZE_MAX);  // per strand: the first mass a round's pushes moved
   while (st.rounds < passes) {
-    push_apart(s, pairs, tolerance_m, no_scalp, false, &moved, (1 + kPairMargin) * tolerance_m, true);
+    push_apart(s, pairs, tolerance_m, no_scalp, false, &moved, (1 + kPairMargin) * tolerance_m,
+               PushAlong::across_strands);
     if (moved.empty()) {
       // The watched pairs are apart: look again, for pairs the rounds brought together.
       if (st.looks == 1 + kLooksAgain || watch(s, method, tolerance_m, in.threads, pairs) == 0) break;

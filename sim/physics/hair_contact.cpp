@@ -44,7 +44,7 @@ Eigen::Vector3d across_strands(const Eigen::Vector3d& d, const Eigen::Vector3d& 
 }  // namespace
 
 void push_apart(HairState& s, const std::vector<ClosePair>& pairs, double tolerance_m, const StepInputs& in,
-                bool velocities, std::vector<int>* moved_out, double push_to_m, bool across) {
+                bool velocities, std::vector<int>* moved_out, double push_to_m, PushAlong along) {
   const double target = std::max(push_to_m, tolerance_m);
   // Each moved mass's position before the pushes, kept for the scalp test.
   thread_local std::vector<Eigen::Vector3d> before;
@@ -65,7 +65,7 @@ void push_apart(HairState& s, const std::vector<ClosePair>& pairs, double tolera
     // Two masses at one point part along X (any fixed way: they must part).
     Eigen::Vector3d u = len > 0 ? Eigen::Vector3d(d / len) : Eigen::Vector3d::UnitX();
     double push = (target - len) / (wi + wj);
-    if (across && len > 0) {
+    if (along == PushAlong::across_strands && len > 0) {
       // The offset along the strands kept, the part across them lengthened
       // until the join is at the target (target > len > the offset's length).
       const Eigen::Vector3d side = across_strands(d, strand_tangent(s, i), strand_tangent(s, j));

@@ -33,12 +33,14 @@ std::vector<ClosePair> find_close_pairs(HairState& s, BroadPhase method, double 
 // in.pose0) is pushed back out, or where its move out still meets the
 // scalp, put back where it was. `moved` (when given) gets the masses moved;
 // push_to_m > tolerance_m pushes a pair under the tolerance further, to
-// push_to_m (0: to the tolerance). With `across`, a pair parts across its
-// two strands instead: the join's part along their tangents is kept and the
-// rest lengthened until the join is at the distance, so side-by-side
-// strands part sideways and neither slides along the other (along the join
-// when its part across them is under a thousandth of it).
+// push_to_m (0: to the tolerance). PushAlong::across_strands parts a pair
+// across its two strands instead: the join's part along their tangents is
+// kept and the rest lengthened until the join is at the distance, so
+// side-by-side strands part sideways and neither slides along the other
+// (along the join when its part across them is under a thousandth of it).
+enum class PushAlong { join, across_strands };
 void push_apart(HairState& s, const std::vector<ClosePair>& pairs, double tolerance_m, const StepInputs& in,
-                bool velocities, std::vector<int>* moved = nullptr, double push_to_m = 0, bool across = false);
+                bool velocities, std::vector<int>* moved = nullptr, double push_to_m = 0,
+                PushAlong along = PushAlong::join);
 
 }  // namespace hairlod

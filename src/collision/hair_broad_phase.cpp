@@ -95,38 +95,23 @@ struct Entry {
   int mass, strand;
 };
 
-// LSD radix sort by key, 11 bits a pass (keys < 2^bits); stable. Two passes
-// for grids of up to 2^22 cells (160^3); 8000 masses take 22 us against
-// 360 us for std::sort on this machine.
-void radix_sort(std::vector<Entry>& e, std::vector<Entry>& tmp, int bits) {
+// LSD radix sort by key(x), 11 bits a pass (keys < 2^bits); stable. Two
+// passes for grids of up to 2^22 cells (160^3); 8000 masses take 22 us
+// against 360 us for std::sort on this machine. The close pairs are sorted
+// by (i, j) the same way (std::sort took 6 % of a held demo run's samples,
+// a quarter of its broad phase; perf, one thread).
+template <class T, class Key>
+void radix_sort(std::vector<T>& e, std::vector<T>& tmp, int bits, Key key) {
   constexpr int kDigit = 11, kBuckets = 1 << kDigit;
   tmp.resize(e.size());
   for (int shift = 0; shift < bits; shift += kDigit) {
-    int start[kBuckets + 1] = {};
-    for (const Entry& x : e) ++start[((x.key >> shift) & (kBuckets - 1)) + 1];
+    const auto digit = [&](const T& x) { return size_t((key(x) >> shift) & (kBuckets - 1)); };
+    size_t start[kBuckets + 1] = {};
+    for (const T& x : e) ++start[digit(x) + 1];
     for (int b = 0; b < kBuckets; ++b) start[b + 1] += start[b];
-    for (const Entry& x : e) tmp[start[(x.key >> shift) & (kBuckets - 1)]++] = x;
+    for (const T& x : e) tmp[start[digit(x)]++] = x;
     e.swap(tmp);
   }
-}
-
-// The pairs in (i, j) order, as std::sort would leave them: LSD radix sort
-// by j then i, 11 bits a pass (indices < 2^bits): four passes for up to 2^22
-// masses. std::sort took 6 % of a held demo run's samples, a quarter of its
-// broad phase (perf, one thread).
-void sort_pairs(std::vector<ClosePair>& pairs, int bits) {
-  constexpr int kDigit = 11, kBuckets = 1 << kDigit;
-  thread_local std::vector<ClosePair> tmp;
-  tmp.resize(pairs.size());
-  for (const bool by_i : {false, true})
-    for (int shift = 0; shift < bits; shift += kDigit) {
-      const auto digit = [&](const ClosePair& p) { return ((by_i ? p.i : p.j) >> shift) & (kBuckets - 1); };
-      int start[kBuckets + 1] = {};
-      for (const ClosePair& p : pairs) ++start[digit(p) + 1];
-      for (int b = 0; b < kBuckets; ++b) start[b + 1] += start[b];
-      for (const ClosePair& p : pairs) tmp[size_t(start[digit(p)]++)] = p;
-      pairs.swap(tmp);
-    }
 }
 
 struct Rows {
@@ -199,7 +184,7 @@ void uniform_grid(const StrandSet& set, double tol, Close& close, std::vector<Cl
     e[k] = {(cell(q.x()) * ny + cell(q.y())) * nz + cell(q.z()), k, k / m};
     max_key = std::max(max_key, e[k].key);
   }
-  radix_sort(e, tmp, std::bit_width(max_key));
+  radix_sort(e, tmp, std::bit_width(max_key), [](const Entry& x) { return x.key; });
 
   e.push_back({~std::uint64_t(0), 0, 0});  // sentinel: every scan stops at n
   // First key of each forward row, relative to the cell's key, and its length.
@@ -230,7 +215,10 @@ void uniform_grid(const StrandSet& set, double tol, Close& close, std::vector<Cl
       close.tests += tests[size_t(c)];
     }
   }
-  sort_pairs(out, std::bit_width(unsigned(n)));
+  // In (i, j) order, as std::sort would leave them: the key i 2^b + j, j < 2^b.
+  const int b = std::bit_width(unsigned(n));
+  thread_local std::vector<ClosePair> pair_tmp;
+  radix_sort(out, pair_tmp, 2 * b, [b](const ClosePair& p) { return std::uint64_t(p.i) << b | std::uint64_t(p.j); });
 }
 
 }  // namespace

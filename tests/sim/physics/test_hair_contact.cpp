@@ -128,7 +128,7 @@ TEST(HairContact, AnAcrossPushPartsSideBySideStrandsSidewaysOnly) {
   push_apart(along, {{2, 6}}, 0.002, in, false, nullptr, 0.0021);
   const double len = std::hypot(0.0015, 0.001);
   EXPECT_NEAR((along.x[2] - before.x[2]).y(), 0.5 * (0.0021 - len) * 0.001 / len, 1e-15) << "slid along the strands";
-  push_apart(s, {{2, 6}}, 0.002, in, false, nullptr, 0.0021, true);
+  push_apart(s, {{2, 6}}, 0.002, in, false, nullptr, 0.0021, PushAlong::across_strands);
   EXPECT_NEAR((s.x[6] - s.x[2]).norm(), 0.0021, 1e-15);
   for (const size_t i : {size_t(2), size_t(6)}) {
     EXPECT_EQ(s.x[i].y(), before.x[i].y()) << i;
@@ -138,7 +138,7 @@ TEST(HairContact, AnAcrossPushPartsSideBySideStrandsSidewaysOnly) {
   // A pair on one line along both strands has no part across them: it parts along its join.
   HairState line = before;
   line.x[6] = line.x[2] - Eigen::Vector3d(0, 0.001, 0);
-  push_apart(line, {{2, 6}}, 0.002, in, false, nullptr, 0.0021, true);
+  push_apart(line, {{2, 6}}, 0.002, in, false, nullptr, 0.0021, PushAlong::across_strands);
   EXPECT_NEAR((line.x[6] - line.x[2]).norm(), 0.0021, 1e-15);
 }
 
