@@ -148,12 +148,14 @@ bool clear_fallback(const ScalpContact& scalp, const ScalpContact::StepPoses& en
     x = c;
     return true;
   };
-  const auto at_length = [&](const Eigen::Vector3d& dir) {
-    return dir.norm() > 0 ? Eigen::Vector3d(parent + length_m * dir.normalized()) : parent;
+  // A direction of no length names no point at rest length (`along` is the parent itself when the
+  // parent is within a skin of the surface): it is passed over, not taken as the parent.
+  const auto at_length_if_clear = [&](const Eigen::Vector3d& dir) {
+    return dir.norm() > 0 && take_if_clear(parent + length_m * dir.normalized());
   };
   for (const Eigen::Vector3d& dir : {Eigen::Vector3d(out - parent), Eigen::Vector3d(back - parent),
                                      Eigen::Vector3d(along - parent), Eigen::Vector3d(d + n), n})
-    if (take_if_clear(at_length(dir))) return true;
+    if (at_length_if_clear(dir)) return true;
   static const std::array<Eigen::Vector3d, 26> kAround = [] {
     std::array<Eigen::Vector3d, 26> a;
     int k = 0;
@@ -166,7 +168,7 @@ bool clear_fallback(const ScalpContact& scalp, const ScalpContact::StepPoses& en
   std::array<Eigen::Vector3d, 26> around = kAround;
   std::sort(around.begin(), around.end(), [&](const auto& a, const auto& b) { return a.dot(d) > b.dot(d); });
   for (const Eigen::Vector3d& dir : around)
-    if (take_if_clear(at_length(dir))) return true;
+    if (at_length_if_clear(dir)) return true;
   std::array<Eigen::Vector3d, 3> shorter = {out, back, along};
   const auto error = [&](const Eigen::Vector3d& y) { return std::abs((y - parent).norm() - length_m); };
   std::sort(shorter.begin(), shorter.end(), [&](const auto& a, const auto& b) { return error(a) < error(b); });

@@ -162,3 +162,25 @@ TEST(ScalpContact, TheFirstSegmentIsTestedFromTheRootLiftedOutOfASagInside) {
   EXPECT_GE(lifted.y(), kSkin_m - 1e-12);
   EXPECT_NEAR((lifted - s.x[0]).norm(), length, 1e-12);
 }
+
+// A parent just past the square's edge (0.2 mm) and 0.1 mm under its plane, as hair that came in
+// from below an open scalp sits at its boundary, and segments from it up through the square within a
+// skin of the parent. The point short of the crossing is then the parent itself, a direction of no
+// length; the fallback took it (it is clear: past the edge), putting the mass at its parent, a
+// segment of length 0, and answered 1, "kept at length". Now it takes a direction at rest length
+// that meets nothing.
+TEST(ScalpContact, AParentAtTheScalpsEdgeDoesNotCollapseItsSegment) {
+  const ScalpContact scalp(square(), ScalpMethod::swept);
+  const ScalpContact::StepPoses still(Eigen::Isometry3d::Identity(), Eigen::Isometry3d::Identity());
+  const Eigen::Vector3d parent(1.0002, -0.0001, 0);
+  const double length = 0.003;
+  for (const Eigen::Vector3d& aim : {Eigen::Vector3d(-0.95, 0.31, 0), Eigen::Vector3d(-0.9, 0.3, 0.3),
+                                     Eigen::Vector3d(-0.9, 0.35, -0.2)}) {
+    Eigen::Vector3d x = parent + length * aim.normalized(), surface, normal;
+    ASSERT_TRUE(scalp.reached(still, parent, x, surface, normal));
+    ASSERT_LT((surface - parent).norm(), kSkin_m);
+    EXPECT_EQ(keep_outside_at_length(scalp, still, parent, length, x), 1) << aim.transpose();
+    EXPECT_FALSE(scalp.reached(still, parent, x, surface, normal)) << aim.transpose();
+    EXPECT_NEAR((x - parent).norm(), length, 1e-12) << aim.transpose();
+  }
+}
