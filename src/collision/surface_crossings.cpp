@@ -52,7 +52,7 @@ SurfaceCrossings::SurfaceCrossings(const TriMesh& surface, double cell_m) {
   if (cell_m <= 0) {
     double edges = 0;
     for (const TrianglePlanes& t : planes_) edges += (t.v[1] - t.v[0]).norm() + (t.v[2] - t.v[1]).norm() + (t.v[0] - t.v[2]).norm();
-    cell_m = planes_.empty() ? 1.0 : std::max(1e-6, edges / double(planes_.size()));  // 3 x the mean edge
+    cell_m = planes_.empty() ? 1.0 : std::max(1e-6, edges / double(3 * planes_.size()));  // the mean edge
   }
   grid_ = build_face_grid(boxes, cell_m);
   // The border: edges of one face, and their vertices.

@@ -36,38 +36,43 @@ TriMesh sphere(double keep_above_y = -2) {
 
 }  // namespace
 
+// With the default cells (the mean edge, about 6 mm here), cells of a quarter of it and three times
+// it: the grid only chooses which faces a ray tests, never the answer.
 TEST(SurfaceCrossings, ParityAgreesWithTheAnalyticSphereClosedOpenAndAsACap) {
-  const TriMesh closed = sphere(), open = sphere(-0.6), cap = sphere(0.3);
-  const SurfaceCrossings in_closed(closed), in_open(open), in_cap(cap);
-  std::mt19937 rng(3);
-  std::uniform_real_distribution<double> u(-0.15, 0.15);
-  const Eigen::Vector3d centre(0.01, -0.02, 0.005);
-  int tested = 0, inside = 0, under_cap = 0;
-  for (int k = 0; k < 20000; ++k) {
-    const Eigen::Vector3d p(u(rng), u(rng), u(rng));
-    const double r = p.norm();
-    if (std::abs(r - kRadius) < 0.001) continue;  // closer than the sag and its margin
-    const bool in = r < kRadius;
-    ++tested, inside += in;
-    ASSERT_EQ(in_closed.beneath(p, centre), in) << p.transpose();
-    // Open or a cap: the ray leaves away from the centre (an outside point's never enters the
-    // convex sphere), so p is beneath iff it is inside and the ray leaves through the kept faces.
-    const Eigen::Vector3d dir = (p - centre).normalized();
-    const double b = p.dot(dir), c = p.squaredNorm() - kRadius * kRadius;
-    const double exit_y = (p + (-b + std::sqrt(b * b - c)) * dir).y() / kRadius;  // where it leaves the sphere
-    // Faces are kept by their centroids: the borders are jagged by an edge (6 % of the radius at level 4).
-    if (!in || std::abs(exit_y + 0.6) > 0.08) {
-      ASSERT_EQ(in_open.beneath(p, centre), in && exit_y > -0.6) << p.transpose();
+  for (const double cell_m : {0.0, 0.0015, 0.018}) {
+    SCOPED_TRACE(cell_m);
+    const TriMesh closed = sphere(), open = sphere(-0.6), cap = sphere(0.3);
+    const SurfaceCrossings in_closed(closed, cell_m), in_open(open, cell_m), in_cap(cap, cell_m);
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> u(-0.15, 0.15);
+    const Eigen::Vector3d centre(0.01, -0.02, 0.005);
+    int tested = 0, inside = 0, under_cap = 0;
+    for (int k = 0; k < 20000; ++k) {
+      const Eigen::Vector3d p(u(rng), u(rng), u(rng));
+      const double r = p.norm();
+      if (std::abs(r - kRadius) < 0.001) continue;  // closer than the sag and its margin
+      const bool in = r < kRadius;
+      ++tested, inside += in;
+      ASSERT_EQ(in_closed.beneath(p, centre), in) << p.transpose();
+      // Open or a cap: the ray leaves away from the centre (an outside point's never enters the
+      // convex sphere), so p is beneath iff it is inside and the ray leaves through the kept faces.
+      const Eigen::Vector3d dir = (p - centre).normalized();
+      const double b = p.dot(dir), c = p.squaredNorm() - kRadius * kRadius;
+      const double exit_y = (p + (-b + std::sqrt(b * b - c)) * dir).y() / kRadius;  // where it leaves the sphere
+      // Faces are kept by their centroids: the borders are jagged by an edge (6 % of the radius at level 4).
+      if (!in || std::abs(exit_y + 0.6) > 0.08) {
+        ASSERT_EQ(in_open.beneath(p, centre), in && exit_y > -0.6) << p.transpose();
+      }
+      if (!in || std::abs(exit_y - 0.3) > 0.08) {
+        const bool beneath_cap = in && exit_y > 0.3;
+        under_cap += beneath_cap;
+        ASSERT_EQ(in_cap.beneath(p, centre), beneath_cap) << p.transpose();
+      }
     }
-    if (!in || std::abs(exit_y - 0.3) > 0.08) {
-      const bool beneath_cap = in && exit_y > 0.3;
-      under_cap += beneath_cap;
-      ASSERT_EQ(in_cap.beneath(p, centre), beneath_cap) << p.transpose();
-    }
+    EXPECT_GT(tested, 19000);
+    EXPECT_GT(inside, 2000);
+    EXPECT_GT(under_cap, 300);
   }
-  EXPECT_GT(tested, 19000);
-  EXPECT_GT(inside, 2000);
-  EXPECT_GT(under_cap, 300);
 }
 
 TEST(SurfaceCrossings, ARayThroughAVertexOrAlongAnEdgeIsTurnedNotMiscounted) {
