@@ -33,10 +33,10 @@ namespace hairlod {
 class SurfaceCrossings {
  public:
   // cell_m: the grid's cell edge; 0: the mean edge length, so a cell holds
-  // a few faces whatever the mesh's resolution. (Three times it, as before,
-  // made every run's accuracy report 1.25-1.5x slower on the demo's head and
-  // Table 1's scalp, and half of it slower again; the answers do not depend
-  // on it.)
+  // a few faces whatever the mesh's resolution. The answers do not depend on
+  // it; the time does: three times it (as before) made the accuracy report
+  // 1.25-1.5x slower on the demo's head and Table 1's scalp, and half of it
+  // was slower than one on both.
   explicit SurfaceCrossings(const TriMesh& surface, double cell_m = 0);
 
   // The faces the segment p -> q crosses or touches, -1 when two of them
