@@ -36,12 +36,12 @@ TriMesh sphere(double keep_above_y = -2) {
 
 }  // namespace
 
-// With the default cells (the mean edge, about 6 mm here), cells of a quarter of it and three times
-// it: the grid only chooses which faces a ray tests, never the answer.
+// With the default cells (the mean edge, 6 % of the radius), cells of a quarter of it and three
+// times it: the grid only chooses which faces a ray tests, never the answer.
 TEST(SurfaceCrossings, ParityAgreesWithTheAnalyticSphereClosedOpenAndAsACap) {
+  const TriMesh closed = sphere(), open = sphere(-0.6), cap = sphere(0.3);
   for (const double cell_m : {0.0, 0.0015, 0.018}) {
     SCOPED_TRACE(cell_m);
-    const TriMesh closed = sphere(), open = sphere(-0.6), cap = sphere(0.3);
     const SurfaceCrossings in_closed(closed, cell_m), in_open(open, cell_m), in_cap(cap, cell_m);
     std::mt19937 rng(3);
     std::uniform_real_distribution<double> u(-0.15, 0.15);
