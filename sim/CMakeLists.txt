@@ -28,6 +28,7 @@ add_library(hairlod_scene STATIC
   scene/comb_field.cpp
   scene/grow_skeletons.cpp
   scene/head_motion.cpp
+  scene/lift_roots.cpp
   scene/run_scene.cpp
   scene/scene.cpp
   scene/scene_keys.cpp

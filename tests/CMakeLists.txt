@@ -50,6 +50,7 @@ add_executable(hairlod_tests
   sim/scene/test_grow_skeletons.cpp
   sim/scene/test_groom.cpp
   sim/scene/test_head_motion.cpp
+  sim/scene/test_lift_roots.cpp
   sim/scene/test_run_scene.cpp
   sim/scene/test_scene.cpp
   sim/scene/test_scene_format.cpp
@@ -73,6 +74,7 @@ gtest_discover_tests(hairlod_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 # (Eigen, src/collision, OpenMP) and GoogleTest, so it builds and runs where
 # GL, GLFW and OpenMesh are not installed; the test after it checks that.
 add_executable(hairlod_physics_tests
+  sim/physics/test_accuracy.cpp
   sim/physics/test_block_band.cpp
   sim/physics/test_forces.cpp
   sim/physics/test_hair_contact.cpp

@@ -66,6 +66,8 @@ def run(bin_dir):
             row.update(finite=True, failure="", ms_per_frame=statistics.median(g["timings_s"]["ms_per_frame"] for g in got),
                        max_stretch_pct=100 * a["max_stretch"], p99_stretch_pct=100 * a["max_p99_stretch"],
                        max_beneath=a["max_beneath_surface"], frames_with_beneath=a["frames_with_masses_beneath"],
+                       entered_around=a["entered_around_border"], entered_after_parent=a["entered_after_parent"],
+                       entered_through=a["entered_through_surface"],
                        under_tolerance_pct=100 * a["under_tolerance_share"])
         rows.append(row)
     ref = next(r for r in rows if r["integrator"] == "ftl" and r["substeps"] == 1 and r["contact_passes"] == 0)
@@ -73,7 +75,9 @@ def run(bin_dir):
         if r["finite"]:
             r["cost_vs_ftl_1"] = r["ms_per_frame"] / ref["ms_per_frame"]
     fields = ["integrator", "substeps", "dt_s", "contact_passes", "finite", "ms_per_frame", "cost_vs_ftl_1", "max_stretch_pct",
-              "p99_stretch_pct", "max_beneath", "frames_with_beneath", "under_tolerance_pct", "failure"]
+              "p99_stretch_pct", "max_beneath", "frames_with_beneath", "entered_around", "entered_after_parent", "entered_through",
+              "under_tolerance_pct",
+              "failure"]
     with open("results/stability/contact.csv", "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=fields)
         w.writeheader()
@@ -114,7 +118,9 @@ def plot(rows):
     for r in rows:
         if r["finite"]:
             print(f"{r['integrator']:15s} {r['substeps']:4d} passes {r['contact_passes']:2d}  {r['ms_per_frame']:8.2f} ms "
-                  f"({r['cost_vs_ftl_1']:.2f}x)  stretch {r['max_stretch_pct']:8.3g} %  beneath {r['max_beneath']:4d}  pairs left "
+                  f"({r['cost_vs_ftl_1']:.2f}x)  stretch {r['max_stretch_pct']:8.3g} %  beneath {r['max_beneath']:4d} "
+                  f"(came in around {r['entered_around']}, after a parent {r['entered_after_parent']}, through "
+                  f"{r['entered_through']})  pairs left "
                   f"{r['under_tolerance_pct']:6.2f} %")
         else:
             print(f"{r['integrator']:15s} {r['substeps']:4d} passes {r['contact_passes']:2d}  {r['failure']}")

@@ -15,30 +15,36 @@ namespace {
 nlohmann::json to_json(const PeerRun& r) {
   return {{"method", r.method}, {"substeps", r.substeps}, {"iterations", r.iterations}, {"frames", r.frames},
           {"ms_per_frame", r.ms_per_frame}, {"max_frame_ms", r.max_frame_ms}, {"most_beneath_scalp", r.most_beneath},
-          {"frames_with_beneath", r.frames_with_beneath}, {"max_stretch", r.max_stretch}, {"stable", r.stable}};
+          {"frames_with_beneath", r.frames_with_beneath}, {"entered_around_border", r.entered_around},
+          {"entered_after_parent", r.entered_after_parent}, {"entered_through_scalp", r.entered_through},
+          {"max_stretch", r.max_stretch}, {"stable", r.stable}};
 }
 
 std::string markdown(const BulletResult& b, const BulletParams& p) {
   std::ostringstream out;
-  char line[400];
+  char line[700];
   std::snprintf(line, sizeof line,
                 "%d strands x %d masses, %d frames of Table 1's shake, the scalp (%d triangles) the collider of both. ms a "
-                "frame (median, max); masses beneath the scalp at a frame's end (the most; exact parity test); the "
-                "largest stretch over every frame.\n\n",
+                "frame (median, max); masses beneath the scalp at a frame's end (the most; exact parity test); of the "
+                "masses that became beneath, how many came in around the scalp's border, how many through it after a "
+                "parent beneath it and how many through it on their own (their straight path from the last frame, head "
+                "frame); the largest stretch over every frame.\n\n",
                 p.strands, p.masses, p.frames, b.collider_triangles);
-  out << line << "| method | substeps | iterations | ms a frame | beneath the scalp | frames with any | stretch | stable |\n"
-                 "|---|---|---|---|---|---|---|---|\n";
+  out << line << "| method | substeps | iterations | ms a frame | beneath the scalp | frames with any | came in around / after parent / through | "
+                 "stretch | stable |\n|---|---|---|---|---|---|---|---|---|\n";
   const auto row = [&](const PeerRun& r) {
-    std::snprintf(line, sizeof line, "| %s | %d | %s | %.2f (%.2f) | %d | %lld of %d | %.3g | %s |\n", r.method.c_str(),
-                  r.substeps, r.iterations ? std::to_string(r.iterations).c_str() : "-", r.ms_per_frame, r.max_frame_ms,
-                  r.most_beneath, r.frames_with_beneath, r.frames, r.max_stretch, r.stable ? "yes" : "no");
+    std::snprintf(line, sizeof line, "| %s | %d | %s | %.2f (%.2f) | %d | %lld of %d | %lld / %lld / %lld | %.3g | %s |\n",
+                  r.method.c_str(), r.substeps, r.iterations ? std::to_string(r.iterations).c_str() : "-", r.ms_per_frame,
+                  r.max_frame_ms, r.most_beneath, r.frames_with_beneath, r.frames, r.entered_around,
+                  r.entered_after_parent, r.entered_through,
+                  r.max_stretch, r.stable ? "yes" : "no");
     out << line;
   };
   row(b.ours), row(b.bullet);
   std::snprintf(line, sizeof line, "\nSame run: Bullet over ours, %.0fx the time a frame.\n\nThe ladder (stability):\n\n",
                 b.bullet.ms_per_frame / b.ours.ms_per_frame);
-  out << line << "| method | substeps | iterations | ms a frame | beneath the scalp | frames with any | stretch | stable |\n"
-                 "|---|---|---|---|---|---|---|---|\n";
+  out << line << "| method | substeps | iterations | ms a frame | beneath the scalp | frames with any | came in around / after parent / through | "
+                 "stretch | stable |\n|---|---|---|---|---|---|---|---|---|\n";
   for (size_t i = 0; i < b.ours_ladder.size(); ++i) row(b.ours_ladder[i]), row(b.bullet_ladder[i]);
   std::snprintf(line, sizeof line, "\nLargest stable time step on the ladder: ours %.4g s, Bullet %.4g s (0: none).\n",
                 b.ours_largest_stable_dt_s, b.bullet_largest_stable_dt_s);

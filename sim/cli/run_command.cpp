@@ -41,8 +41,28 @@ std::string beneath_warning(const Scene& scene, const RunAccuracy& a) {
   else if (scene.collision.scalp != ScalpCollision::swept)
     why = "the collider is discrete: a mass that crosses its shell within one substep is not seen; "
           "collision.scalp: swept follows each mass's path";
+  else if (a.entered_through + a.entered_after_parent > 0 && scene.integrator == Integrator::ftl &&
+           !scene.collision.keep_lengths)
+    why = std::to_string(a.entered_through + a.entered_after_parent) + " went in through it: collision.keep_lengths "
+          "is false, so a mass whose segment met the surface is pushed out along the normal by its depth, which can "
+          "leave it in another part of the head or let its segment through; collision.keep_lengths: true (the "
+          "default) keeps it outside at rest length";
+  else if (a.entered_through > 0)
+    why = std::to_string(a.entered_through) + " of the masses that became beneath did so on a straight path through it "
+          "between frames, their parent outside (a path in the frame that is not straight, or a collider miss: report "
+          "it with the scene); frames.json lists the masses beneath at each frame";
+  else if (a.entered_around + a.entered_after_parent > 0) {
+    const std::string how = std::to_string(a.entered_around) + " came in around its open border and " +
+                            std::to_string(a.entered_after_parent) +
+                            " were pulled through it by a parent already under it, none went through on its own";
+    why = scene.collision.surface == CollisionSurface::scalp
+              ? how + ": hair that enters the head where there is no scalp (face, ears, nape: the paper's scalp-only "
+                      "collision) reaches under the scalp from inside; collision.surface: head keeps it out of the "
+                      "whole head"
+              : how + " (the neck's opening); frames.json lists the masses beneath at each frame";
+  }
   else
-    why = "see the frames' accuracy in frames.json for where and when";
+    why = "they were beneath from the first frame (where the hair was grown or read); frames.json lists them";
   return "up to " + std::to_string(a.max_beneath) + " masses ended a frame beneath the " +
          std::string(collision_surface_name(scene.collision.surface)) + " (" + std::to_string(a.frames_with_beneath) +
          " frames): " + why;
@@ -66,6 +86,8 @@ void show_progress(int frame, int frames) {
 
 json accuracy_json(const FrameAccuracy& a) {
   return {{"max_stretch", a.max_stretch}, {"p99_stretch", a.p99_stretch}, {"beneath_surface", a.beneath},
+          {"beneath_masses", a.beneath_masses}, {"entered_around_border", a.entered_around},
+          {"entered_after_parent", a.entered_after_parent}, {"entered_through_surface", a.entered_through},
           {"pairs_under_tolerance", a.pairs_under_tolerance}, {"energy_j", a.energy_j}};
 }
 
@@ -198,10 +220,15 @@ void run(const RunOptions& o) {
       {"frames_simulated", r.frames}, {"frames", frames.index()}, {"renders", renders},
       {"accuracy",
        {{"about", "every simulated frame's end: stretch |x_{i+1} - x_i| / L - 1; masses beneath the collision surface "
-                  "(ray parity from the head's centre); mass pairs of different strands under the hair tolerance "
+                  "(ray parity from the head's centre), the first " + std::to_string(kListedBeneath) +
+                  " of them by index (strand * masses_per_strand + mass), and those newly beneath by their straight "
+                  "path from the last frame (head frame): around the surface's border (even crossings), through it after "
+                  "a parent beneath it, or through it on their own (odd); mass pairs of different strands under the hair tolerance "
                   "after the step, against the close pairs found during the substeps; energy drift from frame 0"},
         {"max_stretch", a.max_stretch}, {"max_p99_stretch", a.p99_stretch}, {"max_beneath_surface", a.max_beneath},
-        {"frames_with_masses_beneath", a.frames_with_beneath}, {"pairs_under_tolerance", a.pairs_under_tolerance},
+        {"frames_with_masses_beneath", a.frames_with_beneath}, {"entered_around_border", a.entered_around},
+        {"entered_after_parent", a.entered_after_parent}, {"entered_through_surface", a.entered_through},
+        {"pairs_under_tolerance", a.pairs_under_tolerance},
         {"close_pairs_found", a.close_pairs_found}, {"under_tolerance_share", under_share},
         {"hair_crossings", a.hair_crossings}, {"strands_stopped", a.strands_stopped},
         {"hair_crossings_left", a.hair_crossings_left},
@@ -223,10 +250,17 @@ void run(const RunOptions& o) {
                r.timings.frames_on_all_threads, 1e3 * r.timings.simulate_s / r.frames, r.timings.max_frame_ms,
                renders.size(), o.out.c_str());
   std::fprintf(stderr, "hairsim run: accuracy: max stretch %.2f %% (p99 %.2f %%), at most %d masses beneath the %s "
-               "(%lld frames with any), %lld of %lld close pairs left under tolerance (%.2f %%), energy drift %.3g J\n",
+               "(%lld frames with any; %lld came in around its border, %lld after a parent, %lld through it), %lld of "
+               "%lld close pairs left under tolerance (%.2f %%), energy drift %.3g J\n",
                100 * a.max_stretch, 100 * a.p99_stretch, a.max_beneath,
                std::string(collision_surface_name(scene.collision.surface)).c_str(), a.frames_with_beneath,
+               a.entered_around, a.entered_after_parent, a.entered_through,
                a.pairs_under_tolerance, a.close_pairs_found, 100 * under_share, a.energy_max_drift_j);
+  if (r.root_lift.lifted > 0)
+    std::fprintf(stderr, "hairsim run: %d of %d roots lay inside the %s by more than the skin (up to %.1f mm: the "
+                 "scalp's chord sag between its vertices); their strands were moved out along their normals onto it\n",
+                 r.root_lift.lifted, r.strands, std::string(collision_surface_name(scene.collision.surface)).c_str(),
+                 1e3 * r.root_lift.max_m);
   if (r.groom)
     std::fprintf(stderr, "hairsim run: groom: %zu strands in the file, %d roots on the scalp, %d on the head, %d off, "
                  "%d too short; %zu kept\n", r.groom->place.size(), r.groom->on_scalp, r.groom->on_head, r.groom->off,
@@ -250,7 +284,9 @@ void add_run_command(CLI::App& app) {
       "Simulate a scene (JSON: package, hair, motion, wind, time, integrator, forces, collision,\n"
       "outputs, render; unknown keys are errors; `hairsim scene-format` lists every key). Writes\n"
       "DIR/frames.bin (float32 x y z of every mass, frame after frame), DIR/frames.json (the index:\n"
-      "frames, times, head poses, contacts, timings), DIR/scene.json (the effective scene) and\n"
+      "frames, times, head poses, contacts, timings, and each frame's accuracy: stretch, masses beneath\n"
+      "the collision surface, the first 100 of them and how new ones got there, hair pairs left,\n"
+      "energy), DIR/scene.json (the effective scene) and\n"
       "DIR/frame_NNNN.png for the scene's render_frames: the hair drawn at the level the scene's render\n"
       "section picks (by camera distance, or fixed), from its camera keys or framed from the side;\n"
       "DIR/view_SIDE.png for outputs.render_views. For other tools: DIR/hair/frame_NNNN.hair (HAIR) and\n"

@@ -1,7 +1,5 @@
 #include "sim/physics/accuracy.h"
 
-#include <atomic>
-
 #include "collision/hair_broad_phase.h"
 #include "collision/surface_crossings.h"
 #include "core/parallel_for.h"
@@ -15,21 +13,22 @@ AccuracyProbe::~AccuracyProbe() = default;
 AccuracyProbe::AccuracyProbe(AccuracyProbe&&) noexcept = default;
 
 FrameAccuracy AccuracyProbe::measure(const HairState& s, const Eigen::Isometry3d& pose, const HairPhysics& p,
-                                     int threads) const {
+                                     int threads, std::vector<char>* beneath_out) const {
   FrameAccuracy a;
   a.max_stretch = max_stretch(s);
   a.p99_stretch = stretch_quantile(s, 0.99);
   a.energy_j = total_energy(s, p);
   const Eigen::Isometry3d head_from_world = pose.inverse();
   const long masses = long(s.x.size());
-  std::atomic<int> beneath{0};
+  std::vector<char> local;
+  std::vector<char>& beneath = beneath_out ? *beneath_out : local;
+  beneath.assign(size_t(masses), 0);
   parallel_ranges(threads, int(masses), 1024, [&](int first, int last) {
-    int b = 0;
     for (int i = first; i < last; ++i)
-      if (!s.is_root(size_t(i)) && crossings_->beneath(head_from_world * s.x[size_t(i)], centre_)) ++b;
-    beneath += b;
+      beneath[size_t(i)] = !s.is_root(size_t(i)) && crossings_->beneath(head_from_world * s.x[size_t(i)], centre_);
   });
-  a.beneath = beneath;
+  for (int i = 0; i < masses; ++i)
+    if (beneath[size_t(i)] && a.beneath++ < kListedBeneath) a.beneath_masses.push_back(i);
   if (tolerance_m_ > 0) {
     StrandSet set;
     set.masses_per_strand = s.masses_per_strand;
@@ -37,6 +36,31 @@ FrameAccuracy AccuracyProbe::measure(const HairState& s, const Eigen::Isometry3d
     a.pairs_under_tolerance =
         int(close_pairs(set, tolerance_m_ * (1 - 1e-3), BroadPhase::uniform_grid, nullptr, threads).size());
   }
+  return a;
+}
+
+int AccuracyProbe::crossings(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {
+  return crossings_->crossings(a, b);
+}
+
+FrameAccuracy AccuracyTrack::measure(const HairState& s, const Eigen::Isometry3d& pose, const HairPhysics& p,
+                                     int threads) {
+  FrameAccuracy a = probe_.measure(s, pose, p, threads, &beneath_);
+  const Eigen::Isometry3d head_from_world = pose.inverse();
+  const size_t masses = s.x.size();
+  if (last_head_.size() == masses)
+    for (size_t i = 0; i < masses; ++i) {
+      if (!beneath_[i] || last_beneath_[i]) continue;
+      const int c = probe_.crossings(last_head_[i].cast<double>(), head_from_world * s.x[i]);
+      if (c >= 0 && c % 2 == 0) ++a.entered_around;
+      else if (beneath_[i - 1]) ++a.entered_after_parent;  // i is not a root; a root is never beneath
+      else ++a.entered_through;
+    }
+  last_head_.resize(masses);
+  parallel_ranges(threads, int(masses), 4096, [&](int first, int last) {
+    for (int i = first; i < last; ++i) last_head_[size_t(i)] = (head_from_world * s.x[size_t(i)]).cast<float>();
+  });
+  last_beneath_.swap(beneath_);
   return a;
 }
 

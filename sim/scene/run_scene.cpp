@@ -19,6 +19,7 @@ RunSummary run_scene(const Scene& sc, const Package& package, const FrameSink& k
   const auto motion = [&sc](double t) { return world_from_head(sc.motion, t); };
   SceneSim sim(sc, package, motion);
   out.timings.grow_s = sim.grow_s, out.timings.settle_s = sim.settle_s;
+  out.root_lift = sim.root_lift;
   const HairState& s = sim.state();
   out.strands = s.strands(), out.masses_per_strand = s.masses_per_strand;
   if (sim.groom()) {
@@ -27,15 +28,17 @@ RunSummary run_scene(const Scene& sc, const Package& package, const FrameSink& k
   }
 
   const TriMesh& surface = sc.collision.surface == CollisionSurface::head ? package.head : package.scalp;
-  const AccuracyProbe probe(surface, drape_centre(package.scalp),
-                            sc.collision.hair == HairCollision::none ? 0.0 : sc.collision.hair_tolerance_m);
+  AccuracyTrack referee(AccuracyProbe(surface, drape_centre(package.scalp),
+                                      sc.collision.hair == HairCollision::none ? 0.0 : sc.collision.hair_tolerance_m));
   RunAccuracy& acc = out.accuracy;
   const auto measure = [&]() {
     const auto start = Clock::now();
-    const FrameAccuracy a = probe.measure(s, motion(sim.t_s()), sc.physics, scene_threads(sc));
+    const FrameAccuracy a = referee.measure(s, motion(sim.t_s()), sc.physics, scene_threads(sc));
     out.timings.measure_s += seconds_since(start);
     acc.max_stretch = std::max(acc.max_stretch, a.max_stretch), acc.p99_stretch = std::max(acc.p99_stretch, a.p99_stretch);
     acc.max_beneath = std::max(acc.max_beneath, a.beneath), acc.frames_with_beneath += a.beneath > 0;
+    acc.entered_around += a.entered_around, acc.entered_after_parent += a.entered_after_parent;
+    acc.entered_through += a.entered_through;
     acc.pairs_under_tolerance += a.pairs_under_tolerance;
     acc.energy_end_j = a.energy_j;
     acc.energy_max_drift_j = std::max(acc.energy_max_drift_j, std::abs(a.energy_j - acc.energy_start_j));

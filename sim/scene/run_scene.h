@@ -12,6 +12,7 @@
 #include "sim/physics/accuracy.h"
 #include "sim/scene/bind_groom.h"
 #include "sim/scene/blow_up.h"
+#include "sim/scene/lift_roots.h"
 #include "sim/scene/scene.h"
 
 namespace hairlod {
@@ -33,6 +34,7 @@ struct RunAccuracy {
   double max_stretch = 0, p99_stretch = 0;  // the largest over the frames
   int max_beneath = 0;                      // the most masses beneath the surface at a frame's end
   long long frames_with_beneath = 0;
+  long long entered_around = 0, entered_after_parent = 0, entered_through = 0;  // newly beneath (FrameAccuracy's), summed
   long long pairs_under_tolerance = 0;      // summed over the frames' ends
   long long close_pairs_found = 0;          // by each frame's last substep, summed over the frames
   long long hair_crossings = 0, strands_stopped = 0, hair_crossings_left = 0;  // hair_continuous: FrameStats', summed
@@ -54,6 +56,7 @@ struct RunSummary {
   RunAccuracy accuracy;
   std::optional<BlowUp> blow_up;  // where the run stopped, when a link went past kBlowUpStretch or not finite
   std::optional<BoundGroom> groom;  // the groom's binding (its state left empty); none for grown hair
+  RootLift root_lift;               // grown strands moved out onto the collision surface
 };
 
 // Frame 0 (the settled hair), every frames_every-th frame and every render

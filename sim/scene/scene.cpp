@@ -312,8 +312,10 @@ const Key<Scene> kCollisionKeys[] = {
     choice<&Scene::collision, &CollisionSpec::scalp>("scalp", kScalpCollisionNames,
                                                      "mass against head: sim/physics/scalp_contact.h"),
     choice<&Scene::collision, &CollisionSpec::surface>("surface", kCollisionSurfaceNames,
-                                                       "what the masses collide with: the whole head, or the scalp "
-                                                       "only (the paper's)"),
+                                                       "what the masses collide with: the whole head (a grown "
+                                                       "strand whose root lies inside it, under a coarse scalp, is "
+                                                       "moved out onto it), or the scalp only (the paper's: hair "
+                                                       "can enter the head below the hairline)"),
     choice<&Scene::collision, &CollisionSpec::hair>("hair", kHairCollisionNames,
                                                     "hair against hair: the paper's pairs, its strand boxes, or a "
                                                     "uniform grid"),

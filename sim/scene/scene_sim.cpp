@@ -6,6 +6,7 @@
 #include "sim/physics/contact_passes.h"
 #include "sim/physics/scalp_contact.h"
 #include "sim/scene/grow_skeletons.h"
+#include "sim/scene/lift_roots.h"
 
 namespace hairlod {
 namespace {
@@ -60,11 +61,12 @@ SceneSim::SceneSim(const Scene& sc, const Package& package, PoseAt pose) : physi
   grow_s = seconds_since(t0);
 
   t0 = Clock::now();
-  const Eigen::Isometry3d start = pose(0);
-  for (auto& x : s_.x) x = start * x;
   // The start's collider: the scene's, swept when it has none.
   const ScalpContact start_scalp(surface, sc.collision.scalp == ScalpMethod::none ? ScalpMethod::swept : sc.collision.scalp,
                                  sc.shell);
+  if (!groom_) root_lift = lift_roots_onto(start_scalp, s_);
+  const Eigen::Isometry3d start = pose(0);
+  for (auto& x : s_.x) x = start * x;
   if (styled) {
     // Outside the collider at rest length from the roots, then the rest shape taken there.
     StepInputs in;

@@ -14,6 +14,7 @@
 
 #include "gl/read_package.h"
 #include "sim/scene/bind_groom.h"
+#include "sim/scene/lift_roots.h"
 #include "sim/physics/hair_state.h"
 #include "sim/scene/scene.h"
 #include "sim/scene/stepper.h"
@@ -39,6 +40,7 @@ class SceneSim {
   // The groom's binding (counts and where each root went); null for grown hair.
   const BoundGroom* groom() const { return groom_.get(); }
   double grow_s = 0, settle_s = 0;  // measured in the constructor
+  RootLift root_lift;               // grown strands moved out onto the collision surface (lift_roots.h)
 
  private:
   HairState s_;

@@ -38,14 +38,21 @@ Scene peer_scene(const std::string& dir, const BulletParams& p, int substeps) {
   return s;
 }
 
+// The referee of one run, frame after frame: the scalp, seen from its drape centre.
+AccuracyTrack scalp_referee(const Package& package) {
+  return AccuracyTrack(AccuracyProbe(package.scalp, drape_centre(package.scalp), 0.0));
+}
+
 // One frame's accuracy into the run; false when the run is no longer stable.
-bool judge(PeerRun& r, const HairState& s, const AccuracyProbe& probe, const Eigen::Isometry3d& pose,
+bool judge(PeerRun& r, const HairState& s, AccuracyTrack& referee, const Eigen::Isometry3d& pose,
            const HairPhysics& physics) {
   for (const auto& x : s.x)
     if (!x.allFinite() || (x - pose.translation()).norm() > 1.0) return r.stable = false;
-  const FrameAccuracy a = probe.measure(s, pose, physics);
+  const FrameAccuracy a = referee.measure(s, pose, physics);
   r.most_beneath = std::max(r.most_beneath, a.beneath);
   r.frames_with_beneath += a.beneath > 0;
+  r.entered_around += a.entered_around, r.entered_after_parent += a.entered_after_parent;
+  r.entered_through += a.entered_through;
   r.max_stretch = std::max(r.max_stretch, a.max_stretch);
   if (a.max_stretch > 0.10) return r.stable = false;
   return true;
@@ -59,11 +66,13 @@ void finish_times(PeerRun& r, const std::vector<double>& ms) {
 // Ours at `substeps`; start (if given) receives the grown and settled hair
 // before the first frame (the same at any substep count: the settle has its own step).
 PeerRun run_ours(const Package& package, const std::string& dir, const BulletParams& p, int substeps,
-                 const AccuracyProbe& probe, HairState* start = nullptr) {
+                 HairState* start = nullptr) {
+  AccuracyTrack referee = scalp_referee(package);
   const Scene scene = peer_scene(dir, p, substeps);
   const auto motion = [&](double t) { return world_from_head(scene.motion, t); };
   SceneSim sim(scene, package, motion);
   if (start) *start = sim.state();
+  referee.measure(sim.state(), motion(sim.t_s()), scene.physics);  // the start, so frame 1's entries are told
   PeerRun r{"ours", substeps, 0, 0};
   r.stable = true;
   std::vector<double> ms;
@@ -72,7 +81,7 @@ PeerRun run_ours(const Package& package, const std::string& dir, const BulletPar
     sim.advance();
     ms.push_back(ms_since(t0));
     ++r.frames;
-    judge(r, sim.state(), probe, motion(sim.t_s()), scene.physics);
+    judge(r, sim.state(), referee, motion(sim.t_s()), scene.physics);
   }
   finish_times(r, ms);
   return r;
@@ -180,13 +189,14 @@ class BulletScene {
   std::vector<btSoftBody*> ropes_;
 };
 
-PeerRun run_bullet(const Package& package, const HairState& start, const BulletParams& p, int substeps,
-                   const AccuracyProbe& probe) {
+PeerRun run_bullet(const Package& package, const HairState& start, const BulletParams& p, int substeps) {
+  AccuracyTrack referee = scalp_referee(package);
   const MotionSpec motion = table1_motion();
   BulletScene scene(package.scalp, start, p, p.bullet_iterations, world_from_head(motion, 0));
   HairState mirror = start;
   HairPhysics physics;
   physics.stiffness_n_per_m = p.stiffness_n_per_m;
+  referee.measure(mirror, world_from_head(motion, 0), physics);  // the start, so frame 1's entries are told
   PeerRun r{"bullet", substeps, p.bullet_iterations, 0};
   r.stable = true;
   const double dt = kFrame_s / substeps;
@@ -197,7 +207,7 @@ PeerRun run_bullet(const Package& package, const HairState& start, const BulletP
     ms.push_back(ms_since(t0));
     ++r.frames;
     scene.positions(mirror);
-    judge(r, mirror, probe, world_from_head(motion, (f + 1) * kFrame_s), physics);
+    judge(r, mirror, referee, world_from_head(motion, (f + 1) * kFrame_s), physics);
   }
   finish_times(r, ms);
   return r;
@@ -217,7 +227,6 @@ BulletResult run_bullet_peer(const Package& package, const std::string& dir, con
   BulletResult out;
   out.collider_triangles = int(package.scalp.faces.size());
   out.bullet_version = btGetVersion();
-  const AccuracyProbe probe(package.scalp, drape_centre(package.scalp), 0.0);
   HairState start;  // the start both get: ours grown and settled
   const auto say = [&](const PeerRun& r) {
     char line[256];
@@ -227,14 +236,14 @@ BulletResult run_bullet_peer(const Package& package, const std::string& dir, con
                   r.ms_per_frame, r.max_frame_ms, r.frames, r.most_beneath, r.max_stretch, r.stable ? "stable" : "unstable");
     progress(line);
   };
-  out.ours = run_ours(package, dir, p, p.ours_substeps, probe, &start);
+  out.ours = run_ours(package, dir, p, p.ours_substeps, &start);
   say(out.ours);
-  out.bullet = run_bullet(package, start, p, p.bullet_substeps, probe);
+  out.bullet = run_bullet(package, start, p, p.bullet_substeps);
   say(out.bullet);
   for (const int s : p.substep_ladder) {
-    out.ours_ladder.push_back(run_ours(package, dir, p, s, probe));
+    out.ours_ladder.push_back(run_ours(package, dir, p, s));
     say(out.ours_ladder.back());
-    out.bullet_ladder.push_back(run_bullet(package, start, p, s, probe));
+    out.bullet_ladder.push_back(run_bullet(package, start, p, s));
     say(out.bullet_ladder.back());
   }
   out.ours_largest_stable_dt_s = largest_stable_dt(out.ours_ladder);

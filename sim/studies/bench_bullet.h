@@ -42,6 +42,7 @@ struct PeerRun {
   double ms_per_frame = 0, max_frame_ms = 0;
   int most_beneath = 0;          // masses beneath the scalp at a frame's end, the most over the frames
   long long frames_with_beneath = 0;
+  long long entered_around = 0, entered_after_parent = 0, entered_through = 0;  // newly beneath (FrameAccuracy's)
   double max_stretch = 0;       // over every segment and frame
   bool stable = false;          // finite, within 1 m of the head, stretch under 10 %
 };

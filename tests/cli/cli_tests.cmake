@@ -342,13 +342,30 @@ set_tests_properties(cli.hairsim.blow_up_named PROPERTIES FIXTURES_REQUIRED synt
 # defaults (0) lets the hair sink in (1 954 of 2 340 masses in a 2 s run): the run says so and why.
 configure_file(${CMAKE_CURRENT_SOURCE_DIR}/cli/scenes/defaults_only.json.in ${PKG}/scenes/defaults_only.json @ONLY)
 configure_file(${CMAKE_CURRENT_SOURCE_DIR}/cli/scenes/paper_contact.json.in ${PKG}/scenes/paper_contact.json @ONLY)
-cli_test(hairsim.defaults_keep_hair_outside 0 "at most 0 masses beneath the head \\(0 frames with any\\)" 60
+cli_test(hairsim.defaults_keep_hair_outside 0 "at most 0 masses beneath the head \\(0 frames with any." 60
          ${HAIRSIM} run --scene ${PKG}/scenes/defaults_only.json --out ${PKG}/run_defaults_only)
 cli_test(hairsim.paper_contact_sinking_named 0
          "warning: up to [1-9][0-9]+ masses ended a frame beneath the head.*forces.contact: projection puts it back out" 60
          ${HAIRSIM} run --scene ${PKG}/scenes/paper_contact.json --out ${PKG}/run_paper_contact)
 set_tests_properties(cli.hairsim.defaults_keep_hair_outside cli.hairsim.paper_contact_sinking_named
                      PROPERTIES FIXTURES_REQUIRED synthetic_package)
+# Table 1's scene (the paper's 112-face scalp, collision with the scalp only) at 64 substeps: hair
+# that enters the head where there is no scalp reaches under it from inside. The run says so, that
+# none came through the scalp on its own, and the fix. With the whole head as the surface, the
+# roots (up to 3.9 mm inside the head, under the coarse scalp's chords) are moved out onto it and no
+# mass ends a frame beneath it (before: all 7 900, the strands grown inside). Both on one thread:
+# their frames are the same on two, and one full ctest run failed the second once, not reproduced
+# since (alone, under a busy core, and in a second full run), so its time is kept off the threads.
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/cli/scenes/scalp_only_entry.json.in ${PKG}/scenes/scalp_only_entry.json @ONLY)
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/cli/scenes/coarse_scalp_head.json.in ${PKG}/scenes/coarse_scalp_head.json @ONLY)
+cli_test(hairsim.scalp_only_entry_named 0
+         "[1-9][0-9]* came in around its border, [0-9]+ after a parent, 0 through it.*came in around its open border and [0-9]+ were pulled through it by a parent already under it, none went through on its own: hair that enters the head where there is no scalp.*collision.surface: head keeps it out" 60
+         ${HAIRSIM} run --scene ${PKG}/scenes/scalp_only_entry.json --out ${PKG}/run_scalp_only_entry)
+cli_test(hairsim.coarse_scalp_roots_lifted_onto_the_head 0
+         "at most 0 masses beneath the head \\(0 frames with any. 0 came in around its border, 0 after a parent, 0 through it.*100 of 100 roots lay inside the head by more than the skin" 60
+         ${HAIRSIM} run --scene ${PKG}/scenes/coarse_scalp_head.json --out ${PKG}/run_coarse_scalp_head)
+set_tests_properties(cli.hairsim.scalp_only_entry_named cli.hairsim.coarse_scalp_roots_lifted_onto_the_head
+                     PROPERTIES FIXTURES_REQUIRED table1_package)
 add_test(NAME cli.interrupted_writes_leave_the_previous_output
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_interrupted.py ${SCALP} ${HAIRSIM}
                  ${HAIRLOD_SYNTHETIC_HEAD} ${PKG}/interrupted)
