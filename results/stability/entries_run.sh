@@ -1,0 +1,7 @@
+#!/usr/bin/env bash
+# How masses get beneath the scalp in Table 1's scene at small steps (entries.py): entries.md.
+# Runs from the checkout's top folder (about 2 minutes here); makes the package it needs.
+#   results/stability/entries_run.sh
+source "$(dirname "$0")/../run_common.sh"
+[ -f build/table1/package/head.glb ] || "$bin/scalp_tools" preprocess --scalp-triangles 104 --out build/table1/package > /dev/null
+/usr/bin/python3 results/stability/entries.py "$bin"
