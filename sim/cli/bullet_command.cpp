@@ -22,16 +22,17 @@ nlohmann::json to_json(const PeerRun& r) {
 
 std::string markdown(const BulletResult& b, const BulletParams& p) {
   std::ostringstream out;
-  char line[700];
-  std::snprintf(line, sizeof line,
-                "%d strands x %d masses, %d frames of Table 1's shake, the scalp (%d triangles) the collider of both. ms a "
-                "frame (median, max); masses beneath the scalp at a frame's end (the most; exact parity test); of the "
-                "masses that became beneath, how many came in around the scalp's border, how many through it after a "
-                "parent beneath it and how many through it on their own (their straight path from the last frame, head "
-                "frame); the largest stretch over every frame.\n\n",
-                p.strands, p.masses, p.frames, b.collider_triangles);
-  out << line << "| method | substeps | iterations | ms a frame | beneath the scalp | frames with any | came in around / after parent / through | "
-                 "stretch | stable |\n|---|---|---|---|---|---|---|---|---|\n";
+  char line[256];
+  out << p.strands << " strands x " << p.masses << " masses, " << p.frames << " frames of Table 1's shake, the scalp ("
+      << b.collider_triangles
+      << " triangles) the collider of both. ms a frame (median, max); masses beneath the scalp at a frame's end (the "
+         "most; exact parity test); of the masses that became beneath, how many came in around the scalp's border, "
+         "how many through it after a parent beneath it and how many through it on their own (their straight path "
+         "from the last frame, head frame); the largest stretch over every frame.\n\n";
+  const char* header =
+      "| method | substeps | iterations | ms a frame | beneath the scalp | frames with any | "
+      "came in around / after parent / through | stretch | stable |\n|---|---|---|---|---|---|---|---|---|\n";
+  out << header;
   const auto row = [&](const PeerRun& r) {
     std::snprintf(line, sizeof line, "| %s | %d | %s | %.2f (%.2f) | %d | %lld of %d | %lld / %lld / %lld | %.3g | %s |\n",
                   r.method.c_str(), r.substeps, r.iterations ? std::to_string(r.iterations).c_str() : "-", r.ms_per_frame,
@@ -43,8 +44,7 @@ std::string markdown(const BulletResult& b, const BulletParams& p) {
   row(b.ours), row(b.bullet);
   std::snprintf(line, sizeof line, "\nSame run: Bullet over ours, %.0fx the time a frame.\n\nThe ladder (stability):\n\n",
                 b.bullet.ms_per_frame / b.ours.ms_per_frame);
-  out << line << "| method | substeps | iterations | ms a frame | beneath the scalp | frames with any | came in around / after parent / through | "
-                 "stretch | stable |\n|---|---|---|---|---|---|---|---|---|\n";
+  out << line << header;
   for (size_t i = 0; i < b.ours_ladder.size(); ++i) row(b.ours_ladder[i]), row(b.bullet_ladder[i]);
   std::snprintf(line, sizeof line, "\nLargest stable time step on the ladder: ours %.4g s, Bullet %.4g s (0: none).\n",
                 b.ours_largest_stable_dt_s, b.bullet_largest_stable_dt_s);

@@ -48,18 +48,16 @@ FrameAccuracy AccuracyTrack::measure(const HairState& s, const Eigen::Isometry3d
   FrameAccuracy a = probe_.measure(s, pose, p, threads, &beneath_);
   const Eigen::Isometry3d head_from_world = pose.inverse();
   const size_t masses = s.x.size();
-  if (last_head_.size() == masses)
+  if (last_x_.size() == masses)
     for (size_t i = 0; i < masses; ++i) {
       if (!beneath_[i] || last_beneath_[i]) continue;
-      const int c = probe_.crossings(last_head_[i].cast<double>(), head_from_world * s.x[i]);
+      const int c = probe_.crossings(last_head_from_world_ * last_x_[i].cast<double>(), head_from_world * s.x[i]);
       if (c >= 0 && c % 2 == 0) ++a.entered_around;
       else if (beneath_[i - 1]) ++a.entered_after_parent;  // i is not a root; a root is never beneath
       else ++a.entered_through;
     }
-  last_head_.resize(masses);
-  parallel_ranges(threads, int(masses), 4096, [&](int first, int last) {
-    for (int i = first; i < last; ++i) last_head_[size_t(i)] = (head_from_world * s.x[size_t(i)]).cast<float>();
-  });
+  positions_as_float(s, last_x_);
+  last_head_from_world_ = head_from_world;
   last_beneath_.swap(beneath_);
   return a;
 }

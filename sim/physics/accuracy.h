@@ -82,7 +82,8 @@ class AccuracyTrack {
  private:
   AccuracyProbe probe_;
   std::vector<char> beneath_, last_beneath_;
-  std::vector<Eigen::Vector3f> last_head_;  // every mass at the last frame, head frame
+  std::vector<Eigen::Vector3f> last_x_;  // every mass at the last frame, world frame
+  Eigen::Isometry3d last_head_from_world_ = Eigen::Isometry3d::Identity();
 };
 
 }  // namespace hairlod
