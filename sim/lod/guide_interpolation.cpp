@@ -6,6 +6,9 @@
 #include <numeric>
 #include <random>
 #include <unordered_map>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "core/parallel_for.h"
 #include "core/seeded_rng.h"
@@ -134,8 +137,30 @@ void strand_points(const GuideTies& t, const std::vector<Eigen::Vector3f>& shape
   const Eigen::Vector3f root = pose * t.root[size_t(r)];
   const auto& gi = t.guide[size_t(r)];
   const auto& w = t.weight[size_t(r)];
-  const Eigen::Vector3f *a = &shape[size_t(gi[0]) * n], *b = &shape[size_t(gi[1]) * n], *c = &shape[size_t(gi[2]) * n];
-  for (size_t k = 0; k < n; ++k) p[k] = root + w[0] * a[k] + w[1] * b[k] + w[2] * c[k];
+  // As packed floats, 3 n of them: float j is root[j % 3] + w0 a[j] + w1 b[j] + w2 c[j].
+  static_assert(sizeof(Eigen::Vector3f) == 3 * sizeof(float), "points are packed floats");
+  const float *a = shape[size_t(gi[0]) * n].data(), *b = shape[size_t(gi[1]) * n].data(),
+              *c = shape[size_t(gi[2]) * n].data();
+  float* out = p->data();
+  const size_t floats = 3 * n;
+  size_t j = 0;
+#if defined(__SSE2__)
+  // Twelve floats (four points) at a time, in the scalar order of operations
+  // (the same floats); the root's components repeat every three lanes.
+  const __m128 wa = _mm_set1_ps(w[0]), wb = _mm_set1_ps(w[1]), wc = _mm_set1_ps(w[2]);
+  const __m128 at[3] = {_mm_setr_ps(root.x(), root.y(), root.z(), root.x()),
+                        _mm_setr_ps(root.y(), root.z(), root.x(), root.y()),
+                        _mm_setr_ps(root.z(), root.x(), root.y(), root.z())};
+  for (; j + 12 <= floats; j += 12)
+    for (size_t q = 0; q < 3; ++q) {
+      const size_t o = j + 4 * q;
+      const __m128 sum = _mm_add_ps(_mm_add_ps(_mm_add_ps(at[q], _mm_mul_ps(wa, _mm_loadu_ps(a + o))),
+                                               _mm_mul_ps(wb, _mm_loadu_ps(b + o))),
+                                    _mm_mul_ps(wc, _mm_loadu_ps(c + o)));
+      _mm_storeu_ps(out + o, sum);
+    }
+#endif
+  for (; j < floats; ++j) out[j] = root[Eigen::Index(j % 3)] + w[0] * a[j] + w[1] * b[j] + w[2] * c[j];
 }
 
 }  // namespace

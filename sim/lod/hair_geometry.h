@@ -23,7 +23,8 @@ GlPrimitive strand_lines_primitive(const std::vector<Eigen::Vector3f>& positions
 void write_strand_lines(const std::vector<Eigen::Vector3f>& positions, int masses_per_strand, GlPrimitive& p);
 // One strand's n points x as line vertices (6 floats each: the point, then
 // its tangent towards the next point, the last point's from the one before,
-// +Y where two points coincide) into v, as write_strand_lines writes them.
+// +Y where two points coincide or the strand has one) into v, as
+// write_strand_lines writes them.
 void write_strand_line_vertices(const Eigen::Vector3f* x, int n, float* v);
 // The LINES indices of `strands` strands of n points each, strand after strand.
 void strand_line_indices(size_t strands, int n, std::vector<uint32_t>& indices);

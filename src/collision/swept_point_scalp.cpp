@@ -56,7 +56,7 @@ constexpr double kCrossingPad_m = 1e-9;
 // corners reach, plus pad and what edge slack adds at the sharpest corner:
 // then neither the shell test nor a crossing there accepts the face. The
 // last term covers the subtraction's rounding.
-bool beyond_prism(const CellPlane& cp, const Eigen::Vector3d& x, double pad, double slack) {
+[[gnu::always_inline]] inline bool beyond_prism(const CellPlane& cp, const Eigen::Vector3d& x, double pad, double slack) {
   const Eigen::Vector3d q = x - cp.centre;
   const double q2 = q.squaredNorm(), h = cp.n.dot(q), r = cp.radius + pad + slack * cp.corner_pad;
   return q2 - h * h > r * r + 1e-12 * q2;
@@ -101,10 +101,13 @@ SweptPointScalpCollider::SweptPointScalpCollider(const TriMesh& scalp, const She
   if (broad == SweptBroadPhase::box_tree) {
     im.tree = build_box_tree(im.boxes, centres, 4);
   } else if (!extents.empty()) {
-    // Cells of half the median face's extent: a face spans a few cells and a
-    // cell holds a few faces.
+    // Cells of the median face's extent: on the scan's 18 669-face scalp a
+    // face is listed in 7.1 cells (131 725 entries of 80 bytes). Half that
+    // extent listed it in 22.9 (426 611 entries), whose reads missed the
+    // cache more than the longer cell lists cost: the full head's guides
+    // took about 1.3 times as long (results/scale/README.md).
     std::nth_element(extents.begin(), extents.begin() + extents.size() / 2, extents.end());
-    im.grid = build_face_grid(im.boxes, std::max(0.5 * extents[extents.size() / 2], 1e-9));
+    im.grid = build_face_grid(im.boxes, std::max(extents[extents.size() / 2], 1e-9));
     for (const int f : im.grid.faces) {
       const TrianglePlanes& t = im.planes[size_t(f)];
       const Eigen::Vector3d centre = (t.v[0] + t.v[1] + t.v[2]) / 3.0;
@@ -216,7 +219,7 @@ SweptHit SweptPointScalpCollider::query(const Eigen::Vector3d& p0, const Eigen::
     const double front = im.shell.tolerance_m + best.slack, back = -im.shell.thickness_m - best.slack;
     const double slack0 = edge_slack(p0);
     const Eigen::Vector3d d = p1 - p0;
-    const double grazing = 1e-6 * d.norm();  // |sp - sq| under this: the segment within 1e-6 rad of the plane
+    const double grazing2 = 1e-12 * d.squaredNorm();  // (sp - sq)^2 under this: the segment within 1e-6 rad of the plane
     const double cells_long = d.cwiseAbs().maxCoeff() * im.grid.inv_cell;  // NaN and inf: 64 pieces, none on the grid
     const int pieces = cells_long < 64 ? std::max(1, int(cells_long)) : 64;
     Eigen::Vector3i seen0(1, 1, 1), seen1(0, 0, 0);  // the piece before's cells (none)
@@ -240,7 +243,7 @@ SweptHit SweptPointScalpCollider::query(const Eigen::Vector3d& p0, const Eigen::
               if (!(std::abs(sp) <= slack0 && std::abs(sq) <= best.slack)) {  // not both on the plane
                 if (one_side) {  // no crossing: only p1 in the shell
                   if (sq > front || sq < back || beyond_prism(cp, p1, 0, best.slack)) continue;
-                } else if (std::abs(sp - sq) > grazing) {  // a crossing, not grazing: where it meets the plane
+                } else if ((sp - sq) * (sp - sq) > grazing2) {  // a crossing, not grazing: where it meets the plane
                   if (beyond_prism(cp, p0 + (sp / (sp - sq)) * d, kCrossingPad_m, best.slack) &&
                       (sq > front || sq < back || beyond_prism(cp, p1, 0, best.slack)))
                     continue;

@@ -167,3 +167,48 @@ TEST(GuideInterpolation, LinesStraightIntoTheBufferAreTheLinesOfTheStrands) {
     }
   }
 }
+
+// The four-at-a-time paths (SSE2) give the plain formulas' floats, bit for
+// bit, on strands whose point counts leave every remainder and whose
+// segments include coincident points: the points, x_r[k] = pose * root +
+// sum_i w_i (g_i[k] - g_i[0]) (render points as many as guide masses, so k'
+// = k), and the lines' tangents, d / sqrt(|d|^2) (+Y where d = 0), as the
+// one-at-a-time code before them computed them.
+TEST(GuideInterpolation, FourAtATimeGivesThePlainFormulasFloats) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> jitter(-0.004f, 0.004f);
+  const std::vector<Vector3f> guide_roots = roots_on_cap(60, 8), render_roots = roots_on_cap(400, 9);
+  const Eigen::Isometry3f pose = Eigen::Translation3f(0.02f, 0.01f, -0.3f) * Eigen::AngleAxisf(0.5f, Vector3f(3, 1, 2).normalized());
+  for (const int n : {2, 5, 7, 8, 24, 33}) {
+    std::vector<Vector3f> guides = hang(guide_roots, n);
+    for (auto& g : guides) g = pose * (g + Vector3f(jitter(rng), jitter(rng), jitter(rng)));
+    const GuideTies t = tie_to_guides(guide_roots, n, render_roots, n);
+    std::vector<Vector3f> x;
+    interpolate_strands(t, guides, pose, x);
+    for (size_t r = 0; r < t.strands(); ++r) {
+      const Vector3f root = pose * t.root[r];
+      const Vector3f* g[3];
+      for (int i = 0; i < 3; ++i) g[i] = &guides[size_t(t.guide[r][size_t(i)]) * size_t(n)];
+      for (int k = 0; k < n; ++k) {
+        const Vector3f expected = root + t.weight[r][0] * (g[0][k] - g[0][0]) + t.weight[r][1] * (g[1][k] - g[1][0]) +
+                                  t.weight[r][2] * (g[2][k] - g[2][0]);
+        ASSERT_EQ(x[r * size_t(n) + size_t(k)], expected) << n << " points, strand " << r << ", point " << k;
+      }
+    }
+  }
+  for (int n = 1; n <= 13; ++n) {
+    std::vector<Vector3f> x;
+    for (int k = 0; k < n; ++k) x.push_back(k % 3 == 2 ? x.back() : Vector3f(jitter(rng), jitter(rng), jitter(rng)));
+    std::vector<float> v(6 * size_t(n));
+    write_strand_line_vertices(x.data(), n, v.data());
+    for (int i = 0; i < n; ++i) {
+      const Vector3f d = n == 1 ? Vector3f::Zero() : i + 1 < n ? Vector3f(x[size_t(i) + 1] - x[size_t(i)]) : Vector3f(x[size_t(i)] - x[size_t(i) - 1]);
+      const float d2 = d.squaredNorm();
+      const Vector3f tangent = d2 > 0 ? Vector3f(d / std::sqrt(d2)) : Vector3f::UnitY();
+      for (int c = 0; c < 3; ++c) {
+        ASSERT_EQ(v[6 * size_t(i) + size_t(c)], x[size_t(i)][c]) << n << " points, point " << i;
+        ASSERT_EQ(v[6 * size_t(i) + 3 + size_t(c)], tangent[c]) << n << " points, point " << i << " tangent";
+      }
+    }
+  }
+}
