@@ -1,9 +1,11 @@
 #pragma once
 // A uniform grid of face lists: cell (i, j, k) lists every face whose box
-// overlaps it. A query box meets the cells its own box covers; every face
-// whose box overlaps the query box is offered (some more than once, some
-// that do not overlap), so a caller that tests what it is offered and keeps
-// an idempotent best answer sees every face a box tree would offer. Cells
+// overlaps it (or, with a caller's test, every such face whose region may
+// meet it). A query box meets the cells its own box covers; every face
+// whose box (region) overlaps the query box is offered (some more than
+// once, some that do not overlap), so a caller that tests what it is
+// offered and keeps an idempotent best answer sees every face a box tree
+// would offer. Cells
 // come from one monotone map, floor((x - origin) / cell), for faces and
 // queries alike, so overlapping boxes always share a cell. Header-only, the
 // broad phase of the swept collider (swept_point_scalp.h) when the faces are
@@ -46,9 +48,13 @@ struct FaceGrid {
 };
 
 // boxes[f]: face f's box. cell_m: the cell edge; the grid holds at most
-// max_cells cells (the edge grows to fit).
-inline FaceGrid build_face_grid(const std::vector<Eigen::AlignedBox3d>& boxes, double cell_m,
-                                long long max_cells = 1 << 21) {
+// max_cells cells (the edge grows to fit). keep(f, cell_box), when given,
+// may drop face f from a cell its box meets (a caller's own test of the
+// face's region against the cell; it must keep every cell the region
+// meets, with the cell box's rounding).
+template <class Keep>
+FaceGrid build_face_grid(const std::vector<Eigen::AlignedBox3d>& boxes, double cell_m, Keep keep,
+                         long long max_cells = 1 << 21) {
   FaceGrid g;
   if (boxes.empty()) return g;
   Eigen::AlignedBox3d all;
@@ -62,15 +68,23 @@ inline FaceGrid build_face_grid(const std::vector<Eigen::AlignedBox3d>& boxes, d
   g.origin = all.min(), g.inv_cell = 1 / cell;
   for (int a = 0; a < 3; ++a) g.dims[a] = int(std::floor(size[a] * g.inv_cell)) + 1;
   const int cells = g.dims.prod();
-  // Two passes: count per cell, then fill (CSR).
+  // Two passes: count per cell, then fill (CSR); keep's answers are taken
+  // in the first and replayed in the second.
   std::vector<int> fill(size_t(cells) + 1, 0);
+  std::vector<bool> kept;
   for (int pass = 0; pass < 2; ++pass) {
+    size_t asked = 0;
     for (int f = 0; f < int(boxes.size()); ++f) {
       Eigen::Vector3i lo, hi;
       g.cells_of(boxes[size_t(f)].min(), boxes[size_t(f)].max(), lo, hi);
       for (int k = lo.z(); k <= hi.z(); ++k)
         for (int j = lo.y(); j <= hi.y(); ++j)
           for (int i = lo.x(); i <= hi.x(); ++i) {
+            if (pass == 0) {
+              const Eigen::Vector3d c0 = g.origin + cell * Eigen::Vector3d(i, j, k);
+              kept.push_back(keep(f, Eigen::AlignedBox3d(c0, c0 + Eigen::Vector3d::Constant(cell))));
+            }
+            if (!kept[asked++]) continue;
             const int c = g.cell(i, j, k);
             if (pass == 0) ++fill[size_t(c) + 1];
             else g.faces[size_t(fill[size_t(c)]++)] = f;
@@ -86,6 +100,12 @@ inline FaceGrid build_face_grid(const std::vector<Eigen::AlignedBox3d>& boxes, d
     }
   }
   return g;
+}
+
+// Every face in every cell its box meets.
+inline FaceGrid build_face_grid(const std::vector<Eigen::AlignedBox3d>& boxes, double cell_m,
+                                long long max_cells = 1 << 21) {
+  return build_face_grid(boxes, cell_m, [](int, const Eigen::AlignedBox3d&) { return true; }, max_cells);
 }
 
 }  // namespace hairlod

@@ -62,6 +62,39 @@ constexpr double kCrossingPad_m = 1e-9;
   return q2 - h * h > r * r + 1e-12 * q2;
 }
 
+// How far past its prism a face's tests can accept a point, with a wide
+// margin: the crossing point's rounding (kCrossingPad_m) and the edge slack
+// (kEdgeSlack, relative), reaching farther at a sharp corner (corner_pad).
+constexpr double kListingPad_m = 1e-6;
+
+// Whether the prism of t's shell (the triangle from the tolerance in front
+// to the thickness behind: every point its shell test or a crossing can
+// accept, as the pad allows) may meet `cell` grown by `pad` on every side:
+// false only when an axis separates them (separating axes of two convex
+// polytopes: the prism's four face normals and the box's axes crossed with
+// the prism's edges; the box's own axes are the caller's box test).
+bool prism_may_meet(const TrianglePlanes& t, const ShellParams& shell, const Eigen::AlignedBox3d& cell, double pad) {
+  const Eigen::Vector3d centre = cell.center(), half = 0.5 * cell.sizes() + Eigen::Vector3d::Constant(pad);
+  std::array<Eigen::Vector3d, 6> corners;
+  for (int k = 0; k < 3; ++k)
+    corners[size_t(k)] = t.v[k] + shell.tolerance_m * t.n - centre,
+    corners[size_t(k) + 3] = t.v[k] - shell.thickness_m * t.n - centre;
+  const auto separates = [&](const Eigen::Vector3d& u) {
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (const Eigen::Vector3d& c : corners) lo = std::min(lo, u.dot(c)), hi = std::max(hi, u.dot(c));
+    const double reach = half.dot(u.cwiseAbs());
+    return lo > reach || hi < -reach;
+  };
+  const Eigen::Vector3d edges[4] = {t.v[1] - t.v[0], t.v[2] - t.v[1], t.v[0] - t.v[2], t.n};
+  if (separates(t.n)) return false;
+  for (int k = 0; k < 3; ++k)
+    if (separates(t.n.cross(edges[k]))) return false;
+  for (int a = 0; a < 3; ++a)
+    for (const Eigen::Vector3d& e : edges)
+      if (separates(Eigen::Vector3d::Unit(a).cross(e))) return false;
+  return true;
+}
+
 }  // namespace
 
 struct SweptPointScalpCollider::Impl {
@@ -101,15 +134,18 @@ SweptPointScalpCollider::SweptPointScalpCollider(const TriMesh& scalp, const She
   if (broad == SweptBroadPhase::box_tree) {
     im.tree = build_box_tree(im.boxes, centres, 4);
   } else if (!extents.empty()) {
-    // Cells of the median face's extent: on the scan's 18 669-face scalp a
-    // face is listed in 7.1 cells (131 725 entries of 80 bytes). Half that
-    // extent listed it in 22.9 (426 611 entries), whose reads missed the
-    // cache more than the longer cell lists cost: the full head's guides
-    // took about 1.3 times as long (results/scale/README.md).
+    // Cells of the median face's extent, and a face listed only in the
+    // cells its prism may meet, not every cell of its box: on the scan's
+    // 18 669-face scalp 102 460 entries of 80 bytes (5.5 a face; 131 725
+    // with every cell of the box). Half that extent listed a face in 22.9
+    // cells of its box, whose reads missed the cache more than the longer
+    // cell lists cost: the full head's guides took about 1.3 times as long;
+    // the prism test made it 0.89-0.93 times as long again
+    // (results/scale/README.md).
     std::nth_element(extents.begin(), extents.begin() + extents.size() / 2, extents.end());
-    im.grid = build_face_grid(im.boxes, std::max(extents[extents.size() / 2], 1e-9));
-    for (const int f : im.grid.faces) {
-      const TrianglePlanes& t = im.planes[size_t(f)];
+    std::vector<CellPlane> prisms;  // per face
+    for (size_t f = 0; f < im.planes.size(); ++f) {
+      const TrianglePlanes& t = im.planes[f];
       const Eigen::Vector3d centre = (t.v[0] + t.v[1] + t.v[2]) / 3.0;
       double radius = 0, sharpest = 1;  // sin of half the sharpest corner
       for (int k = 0; k < 3; ++k) {
@@ -119,8 +155,15 @@ SweptPointScalpCollider::SweptPointScalpCollider(const TriMesh& scalp, const She
         sharpest = std::min(sharpest, std::sin(angle / 2));
       }
       const double pad = sharpest > 1e-150 ? 2 / sharpest : std::numeric_limits<double>::infinity();
-      im.cell_planes.push_back({t.n, t.c, centre, radius, pad, f});
+      prisms.push_back({t.n, t.c, centre, radius, pad, int(f)});
     }
+    const auto meets = [&](int f, const Eigen::AlignedBox3d& cell) {
+      const TrianglePlanes& t = im.planes[size_t(f)];
+      const double scale = std::max({1.0, cell.min().cwiseAbs().maxCoeff(), cell.max().cwiseAbs().maxCoeff()});
+      return prism_may_meet(t, shell, cell, (kListingPad_m + 1e-9 * scale) * std::max(1.0, prisms[size_t(f)].corner_pad));
+    };
+    im.grid = build_face_grid(im.boxes, std::max(extents[extents.size() / 2], 1e-9), meets);
+    for (const int f : im.grid.faces) im.cell_planes.push_back(prisms[size_t(f)]);
   }
 }
 

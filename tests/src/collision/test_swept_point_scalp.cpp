@@ -485,3 +485,51 @@ TEST(SweptPointScalp, ContinuousNeverTunnelsWhereTheDiscreteTestDoes) {
     }
   }
 }
+
+// A face is listed only in the grid cells its shell's prism may meet, not in
+// every cell of its box: no answer may change. Masses anywhere in and around
+// the shells of a fine, curved scalp (a 10 cm sphere's cap of 1.5-2 mm faces,
+// its cells about a face wide, as the scan's), from 0.5 mm in front to 0.5 mm
+// past the 2 mm shell, still or moving 0.5 or 3 mm; the box tree (no grid)
+// is the referee.
+TEST(SweptPointScalp, CellsListOnlyTheFacesWhosePrismMayMeetThem) {
+  TriMesh cap;
+  const int rings = 60, segments = 240;
+  for (int i = 0; i <= rings; ++i)
+    for (int j = 0; j < segments; ++j) {
+      const double th = 0.6 * M_PI * i / rings / 2, ph = 2 * M_PI * j / segments;
+      cap.vertices.emplace_back(0.1 * std::sin(th) * std::cos(ph), 0.1 * std::cos(th), 0.1 * std::sin(th) * std::sin(ph));
+    }
+  for (int i = 0; i < rings; ++i)
+    for (int j = 0; j < segments; ++j) {
+      const int a = i * segments + j, b = i * segments + (j + 1) % segments, c = a + segments, d = b + segments;
+      if (i > 0) cap.faces.emplace_back(a, d, b);
+      cap.faces.emplace_back(a, c, d);
+    }
+  const ShellParams shell;
+  const SweptPointScalpCollider grid(cap, shell, SweptBroadPhase::face_grid);
+  const SweptPointScalpCollider tree(cap, shell, SweptBroadPhase::box_tree);
+  std::mt19937 rng(12);
+  std::uniform_int_distribution<int> face(0, static_cast<int>(cap.faces.size()) - 1);
+  std::uniform_real_distribution<double> u(0, 1), depth(-0.0025, 0.0005), dir(-1, 1);
+  long long hits = 0, shell_hits = 0;
+  const int queries = 60000;
+  for (int i = 0; i < queries; ++i) {
+    const Tri t = tri(cap, face(rng));
+    double x = u(rng), y = u(rng);
+    if (x + y > 1) x = 1 - x, y = 1 - y;
+    const Eigen::Vector3d p = t.a + x * (t.b - t.a) + y * (t.c - t.a) + depth(rng) * normal_of(t);
+    const double length = i % 3 == 0 ? 0.0 : i % 3 == 1 ? 0.0005 : 0.003;
+    const Eigen::Vector3d q = p + length * Eigen::Vector3d(dir(rng), dir(rng), dir(rng)).normalized();
+    const SweptHit g = grid.query(q, p), r = tree.query(q, p);
+    hits += g.hit, shell_hits += g.hit && g.t == 1;
+    ASSERT_EQ(g.hit, r.hit) << q.transpose() << " -> " << p.transpose() << " grid face " << g.face << " tree face " << r.face;
+    ASSERT_EQ(g.face, r.face);
+    ASSERT_EQ(g.t, r.t);
+    ASSERT_EQ(g.point, r.point);
+  }
+  std::printf("fine cap of %zu faces: %d queries, %lld hits (%lld in a shell at the end), face grid and box tree identical\n",
+              cap.faces.size(), queries, hits, shell_hits);
+  EXPECT_GT(shell_hits, queries / 4);
+  EXPECT_LT(hits, queries);
+}
