@@ -5,12 +5,12 @@
 // whose box (region) overlaps the query box is offered (some more than
 // once, some that do not overlap), so a caller that tests what it is
 // offered and keeps an idempotent best answer sees every face a box tree
-// would offer. Cells
-// come from one monotone map, floor((x - origin) / cell), for faces and
-// queries alike, so overlapping boxes always share a cell. Header-only, the
-// broad phase of the swept collider (swept_point_scalp.h) when the faces are
-// a surface the queries hug: hair resting on the scalp sits inside most
-// boxes of a tree's upper levels, while here it costs one or two cells.
+// would offer. Cells come from one monotone map, floor((x - origin) /
+// cell), for faces and queries alike, so overlapping boxes always share a
+// cell. Header-only, the broad phase of the swept collider
+// (swept_point_scalp.h) when the faces are a surface the queries hug: hair
+// resting on the scalp sits inside most boxes of a tree's upper levels,
+// while here it costs one or two cells.
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
