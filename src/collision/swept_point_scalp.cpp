@@ -138,10 +138,10 @@ SweptPointScalpCollider::SweptPointScalpCollider(const TriMesh& scalp, const She
     // cells its prism may meet, not every cell of its box: on the scan's
     // 18 669-face scalp 102 460 entries of 80 bytes (5.5 a face; 131 725
     // with every cell of the box). Half that extent listed a face in 22.9
-    // cells of its box, whose reads missed the cache more than the longer
-    // cell lists cost: the full head's guides took about 1.3 times as long;
-    // the prism test made it 0.89-0.93 times as long again
-    // (results/scale/README.md).
+    // cells of its box (426 611 entries), and reading them missed the cache
+    // more than the shorter cell lists saved: the full head's guides took
+    // about 1.3 times as long; the prism test made them 0.89-0.93 times as
+    // long again (results/scale/README.md).
     std::nth_element(extents.begin(), extents.begin() + extents.size() / 2, extents.end());
     std::vector<CellPlane> prisms;  // per face
     for (size_t f = 0; f < im.planes.size(); ++f) {

@@ -42,6 +42,13 @@ Tri tri(const TriMesh& m, int f) {
   return {m.vertices[m.faces[f][0]], m.vertices[m.faces[f][1]], m.vertices[m.faces[f][2]]};
 }
 Eigen::Vector3d normal_of(const Tri& t) { return (t.b - t.a).cross(t.c - t.a).normalized(); }
+// A uniform point on t (two draws from rng).
+Eigen::Vector3d point_on(const Tri& t, std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(0, 1);
+  double x = u(rng), y = u(rng);
+  if (x + y > 1) x = 1 - x, y = 1 - y;
+  return t.a + x * (t.b - t.a) + y * (t.c - t.a);
+}
 std::vector<TrianglePlanes> planes_of(const TriMesh& m) {
   std::vector<TrianglePlanes> out;
   for (int f = 0; f < static_cast<int>(m.faces.size()); ++f)
@@ -121,11 +128,7 @@ std::vector<Segment3> segments(const TriMesh& m, const std::string& kind, int n,
   std::mt19937 rng(seed);
   std::uniform_int_distribution<int> face(0, static_cast<int>(m.faces.size()) - 1), corner(0, 2);
   std::uniform_real_distribution<double> u(0, 1), wide(-0.5, 1.5), step(-0.005, 0.005), offset(-0.004, 0.004);
-  const auto on_face = [&](const Tri& t) {
-    double x = u(rng), y = u(rng);
-    if (x + y > 1) x = 1 - x, y = 1 - y;
-    return Eigen::Vector3d(t.a + x * (t.b - t.a) + y * (t.c - t.a));
-  };
+  const auto on_face = [&](const Tri& t) { return point_on(t, rng); };
   const auto random_step = [&] { return Eigen::Vector3d(step(rng), step(rng), step(rng)); };
   std::vector<Segment3> out;
   for (int i = 0; i < n; ++i) {
@@ -370,10 +373,8 @@ TEST(SweptPointScalp, FaceGridAndBoxTreeGiveTheSameAnswer) {
     std::uniform_real_distribution<double> u(0, 1), height(0, 0.001), tilt(-0.2, 0.2);
     for (int i = 0; i < 3000; ++i) {  // resting: 3 mm segments 0-1 mm above a face
       const Tri t = tri(scalp, face(rng));
-      double x = u(rng), y = u(rng);
-      if (x + y > 1) x = 1 - x, y = 1 - y;
-      const Eigen::Vector3d n = normal_of(t), along = (t.b - t.a).normalized();
-      const Eigen::Vector3d a = t.a + x * (t.b - t.a) + y * (t.c - t.a) + height(rng) * n;
+      const Eigen::Vector3d on = point_on(t, rng), n = normal_of(t), along = (t.b - t.a).normalized();
+      const Eigen::Vector3d a = on + height(rng) * n;
       const double angle = 6.2832 * u(rng);
       const Eigen::Vector3d dir = (std::cos(angle) * along + std::sin(angle) * n.cross(along) + tilt(rng) * n).normalized();
       all.push_back({a, a + 0.003 * dir});
@@ -411,10 +412,8 @@ TEST(SweptPointScalp, LongSegmentsInPiecesGiveTheBoxTreesAnswer) {
   const int queries = 20000;
   for (int i = 0; i < queries; ++i) {
     const Tri t = tri(scalp, face(rng));
-    double x = u(rng), y = u(rng);
-    if (x + y > 1) x = 1 - x, y = 1 - y;
-    const Eigen::Vector3d n = normal_of(t), along = (t.b - t.a).normalized();
-    const Eigen::Vector3d a = t.a + x * (t.b - t.a) + y * (t.c - t.a) + height(rng) * n;
+    const Eigen::Vector3d on = point_on(t, rng), n = normal_of(t), along = (t.b - t.a).normalized();
+    const Eigen::Vector3d a = on + height(rng) * n;
     const double angle = 6.2832 * u(rng);
     // A quarter lying along the surface (tilt under 0.05), the rest at any angle.
     const double tilt = i % 4 == 0 ? 0.05 * steep(rng) : steep(rng) * 3;
@@ -447,16 +446,13 @@ TEST(SweptPointScalp, ContinuousNeverTunnelsWhereTheDiscreteTestDoes) {
   const double dt = 1.0 / 60;
   std::mt19937 rng(9);
   std::uniform_int_distribution<int> face(0, static_cast<int>(scalp.faces.size()) - 1);
-  std::uniform_real_distribution<double> u(0, 1);
   struct Start {
     Eigen::Vector3d surface, normal;
   };
   std::vector<Start> starts;
   for (int i = 0; i < 2000; ++i) {
     const Tri t = tri(scalp, face(rng));
-    double x = u(rng), y = u(rng);
-    if (x + y > 1) x = 1 - x, y = 1 - y;
-    starts.push_back({t.a + x * (t.b - t.a) + y * (t.c - t.a), normal_of(t)});
+    starts.push_back({point_on(t, rng), normal_of(t)});
   }
   for (double speed : {0.1, 0.7, 1.0, 5.0, 10.0, 20.0, 50.0}) {
     const bool crosses = speed * dt > 0.01;
@@ -511,14 +507,13 @@ TEST(SweptPointScalp, CellsListOnlyTheFacesWhosePrismMayMeetThem) {
   const SweptPointScalpCollider tree(cap, shell, SweptBroadPhase::box_tree);
   std::mt19937 rng(12);
   std::uniform_int_distribution<int> face(0, static_cast<int>(cap.faces.size()) - 1);
-  std::uniform_real_distribution<double> u(0, 1), depth(-0.0025, 0.0005), dir(-1, 1);
+  std::uniform_real_distribution<double> depth(-0.0025, 0.0005), dir(-1, 1);
   long long hits = 0, shell_hits = 0;
   const int queries = 60000;
   for (int i = 0; i < queries; ++i) {
     const Tri t = tri(cap, face(rng));
-    double x = u(rng), y = u(rng);
-    if (x + y > 1) x = 1 - x, y = 1 - y;
-    const Eigen::Vector3d p = t.a + x * (t.b - t.a) + y * (t.c - t.a) + depth(rng) * normal_of(t);
+    const Eigen::Vector3d on = point_on(t, rng);
+    const Eigen::Vector3d p = on + depth(rng) * normal_of(t);
     const double length = i % 3 == 0 ? 0.0 : i % 3 == 1 ? 0.0005 : 0.003;
     const Eigen::Vector3d q = p + length * Eigen::Vector3d(dir(rng), dir(rng), dir(rng)).normalized();
     const SweptHit g = grid.query(q, p), r = tree.query(q, p);
