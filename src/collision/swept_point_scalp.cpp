@@ -4,6 +4,9 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "collision/box_tree.h"
 #include "collision/face_grid.h"
@@ -95,6 +98,112 @@ bool prism_may_meet(const TrianglePlanes& t, const ShellParams& shell, const Eig
   return true;
 }
 
+// The cell entries again as float32, four a block in lanes (128 bytes
+// against 320 for their CellPlanes), coordinates taken from the grid's
+// origin: a query reads these first and drops, four at a time, the faces
+// the exact tests would drop anyway; only the rest are read in double.
+// Padding lanes past a cell's last entry are zeros, masked by the caller.
+struct alignas(16) FloatBlock {
+  float nx[4], ny[4], nz[4], c[4];  // the plane: n and c - n . origin
+  float cx[4], cy[4], cz[4];        // the prism's centre - origin
+  float reach[4];                   // radius + corner_pad * the grid's largest edge slack, rounded up
+};
+
+// The float filter's margin, relative to the coordinates' scale S (the
+// grid's extent or the query's, from the origin): a plane side's float
+// error is under 20 float ulps of S (three rounded coordinates and
+// products, two sums, c's rounding), about 1.2e-6 S; the prism's
+// in-plane distance's under 7 ulps of S plus 14 ulps of q . q. 1e-5 is
+// eight times the larger, and 1.5 um on a 15 cm head, far inside the
+// shell's millimetres: it drops almost everything the exact test does.
+constexpr double kFloatMargin = 1e-5;
+
+// A query as the float filter takes it, from the grid's origin.
+struct FloatQuery {
+  float p0[3], p1[3], d[3];  // d = p1 - p0
+  float e;                   // the plane sides' error bound (the margin of S, plus the edge slacks)
+  float front, back;         // the shell's slab, widened by e
+  float delta;               // the in-plane distance's error bound
+  float length;              // |d|, rounded up
+  float clear;               // |sp - sq| above this: the segment crosses the plane clearly (not grazing, not on it)
+  float at_delta, at_spread; // where it meets the plane is within at_delta + at_spread / |sp - sq| of the float point
+};
+
+// The lanes of a block that the exact tests may accept, as bits 0-3; a lane
+// is dropped only where the double path would drop it, by margins that
+// cover the float's rounding: both ends on one side of the plane with p1
+// off the shell's slab or beyond the prism; a clear crossing beyond the
+// prism with p1 so too; or the whole segment (within |d| of p1) beyond the
+// prism. Where the crossing is clear (|sp - sq| > 4 e), t = sp / (sp - sq)
+// is off by at most 3 e / |sp - sq| plus a few float ulps, and the point by
+// that times |d|; at_spread takes twice that.
+#if defined(__SSE2__)
+[[gnu::always_inline]] inline int lanes_kept(const FloatBlock& b, const FloatQuery& q) {
+  const __m128 nx = _mm_load_ps(b.nx), ny = _mm_load_ps(b.ny), nz = _mm_load_ps(b.nz);
+  const __m128 cx = _mm_load_ps(b.cx), cy = _mm_load_ps(b.cy), cz = _mm_load_ps(b.cz), reach = _mm_load_ps(b.reach);
+  const auto dot = [&](__m128 x, __m128 y, __m128 z) {
+    return _mm_add_ps(_mm_add_ps(_mm_mul_ps(nx, x), _mm_mul_ps(ny, y)), _mm_mul_ps(nz, z));
+  };
+  const auto set = [](float x) { return _mm_set1_ps(x); };
+  const __m128 c = _mm_load_ps(b.c);
+  const __m128 sp = _mm_sub_ps(dot(set(q.p0[0]), set(q.p0[1]), set(q.p0[2])), c);
+  const __m128 sq = _mm_sub_ps(dot(set(q.p1[0]), set(q.p1[1]), set(q.p1[2])), c);
+  const __m128 e = set(q.e), me = set(-q.e);
+  const __m128 one_side = _mm_or_ps(_mm_and_ps(_mm_cmpgt_ps(sp, e), _mm_cmpgt_ps(sq, e)),
+                                    _mm_and_ps(_mm_cmplt_ps(sp, me), _mm_cmplt_ps(sq, me)));
+  const __m128 off_slab = _mm_or_ps(_mm_cmpgt_ps(sq, set(q.front)), _mm_cmplt_ps(sq, set(q.back)));
+  const __m128 grow = set(float(1 + kFloatMargin)), margin = set(float(kFloatMargin));
+  // Whether x - centre = (qx, qy, qz) is beyond reach + r in the plane.
+  const auto beyond = [&](__m128 qx, __m128 qy, __m128 qz, __m128 r) {
+    const __m128 q2 = _mm_add_ps(_mm_add_ps(_mm_mul_ps(qx, qx), _mm_mul_ps(qy, qy)), _mm_mul_ps(qz, qz));
+    const __m128 h = dot(qx, qy, qz), rr = _mm_add_ps(reach, r);
+    return _mm_cmpgt_ps(_mm_sub_ps(q2, _mm_mul_ps(h, h)), _mm_add_ps(_mm_mul_ps(_mm_mul_ps(rr, rr), grow), _mm_mul_ps(margin, q2)));
+  };
+  const __m128 ax = _mm_sub_ps(set(q.p1[0]), cx), ay = _mm_sub_ps(set(q.p1[1]), cy), az = _mm_sub_ps(set(q.p1[2]), cz);
+  const __m128 p1_out = _mm_or_ps(off_slab, beyond(ax, ay, az, set(q.delta)));
+  const __m128 all_out = beyond(ax, ay, az, set(q.delta + q.length));
+  const __m128 gap = _mm_sub_ps(sp, sq), abs_gap = _mm_andnot_ps(set(-0.0f), gap);
+  const __m128 clear = _mm_cmpgt_ps(abs_gap, set(q.clear));
+  const __m128 t = _mm_div_ps(sp, gap);  // inf or NaN where gap is 0: not clear, masked
+  const __m128 bx = _mm_sub_ps(_mm_add_ps(set(q.p0[0]), _mm_mul_ps(t, set(q.d[0]))), cx),
+               by = _mm_sub_ps(_mm_add_ps(set(q.p0[1]), _mm_mul_ps(t, set(q.d[1]))), cy),
+               bz = _mm_sub_ps(_mm_add_ps(set(q.p0[2]), _mm_mul_ps(t, set(q.d[2]))), cz);
+  const __m128 at_out = _mm_and_ps(clear, beyond(bx, by, bz, _mm_add_ps(set(q.at_delta), _mm_div_ps(set(q.at_spread), abs_gap))));
+  const __m128 drop = _mm_or_ps(all_out, _mm_and_ps(p1_out, _mm_or_ps(one_side, at_out)));
+  return ~_mm_movemask_ps(drop) & 15;  // a NaN compares false: kept
+}
+#else
+inline int lanes_kept(const FloatBlock& b, const FloatQuery& q) {
+  const float grow = float(1 + kFloatMargin), margin = float(kFloatMargin);
+  int kept = 0;
+  for (int l = 0; l < 4; ++l) {
+    const auto dot = [&](float x, float y, float z) { return b.nx[l] * x + b.ny[l] * y + b.nz[l] * z; };
+    const auto beyond = [&](float qx, float qy, float qz, float r) {
+      const float q2 = qx * qx + qy * qy + qz * qz, h = dot(qx, qy, qz), rr = b.reach[l] + r;
+      return q2 - h * h > rr * rr * grow + margin * q2;
+    };
+    const float sp = dot(q.p0[0], q.p0[1], q.p0[2]) - b.c[l], sq = dot(q.p1[0], q.p1[1], q.p1[2]) - b.c[l];
+    const bool one_side = (sp > q.e && sq > q.e) || (sp < -q.e && sq < -q.e);
+    const float ax = q.p1[0] - b.cx[l], ay = q.p1[1] - b.cy[l], az = q.p1[2] - b.cz[l];
+    const bool p1_out = sq > q.front || sq < q.back || beyond(ax, ay, az, q.delta);
+    const bool all_out = beyond(ax, ay, az, q.delta + q.length);
+    const float gap = sp - sq, t = sp / gap;
+    const bool at_out = std::abs(gap) > q.clear &&
+                        beyond(q.p0[0] + t * q.d[0] - b.cx[l], q.p0[1] + t * q.d[1] - b.cy[l],
+                               q.p0[2] + t * q.d[2] - b.cz[l], q.at_delta + q.at_spread / std::abs(gap));
+    if (!(all_out || (p1_out && (one_side || at_out)))) kept |= 1 << l;
+  }
+  return kept;
+}
+#endif
+
+// x as a float no smaller (up) or no larger (down).
+float float_up(double x) {
+  const float f = float(x);
+  return double(f) >= x ? f : std::nextafter(f, std::numeric_limits<float>::infinity());
+}
+float float_down(double x) { return -float_up(-x); }
+
 }  // namespace
 
 struct SweptPointScalpCollider::Impl {
@@ -105,6 +214,10 @@ struct SweptPointScalpCollider::Impl {
   BoxTree tree;                             // over the boxes (box_tree)
   FaceGrid grid;                            // of the boxes (face_grid)
   std::vector<CellPlane> cell_planes;  // parallel to grid.faces
+  std::vector<FloatBlock> blocks;      // cell c's entries, four a block: blocks[block_first[c], block_first[c + 1])
+  std::vector<int> block_first;
+  double float_scale = 0;  // the largest coordinate of the blocks, from the origin
+  double float_slack = 0;  // the largest edge slack their reach allows for (p1's; larger: no filter)
 };
 
 SweptPointScalpCollider::SweptPointScalpCollider(const TriMesh& scalp, const ShellParams& shell, SweptBroadPhase broad)
@@ -164,6 +277,31 @@ SweptPointScalpCollider::SweptPointScalpCollider(const TriMesh& scalp, const She
     };
     im.grid = build_face_grid(im.boxes, std::max(extents[extents.size() / 2], 1e-9), meets);
     for (const int f : im.grid.faces) im.cell_planes.push_back(prisms[size_t(f)]);
+    // The blocks: every coordinate from the origin, each corner of the
+    // faces' boxes within the grid's extent of it.
+    const Eigen::Vector3d o = im.grid.origin;
+    Eigen::AlignedBox3d all;
+    for (const auto& b : im.boxes) all.extend(b);
+    im.float_scale = std::max((all.min() - o).cwiseAbs().maxCoeff(), (all.max() - o).cwiseAbs().maxCoeff());
+    im.float_slack = 2 * edge_slack(all.max().cwiseAbs().cwiseMax(all.min().cwiseAbs()));
+    const int cells = im.grid.dims.prod();
+    im.block_first.assign(size_t(cells) + 1, 0);
+    for (int c = 0; c < cells; ++c) {
+      const int first = im.grid.first[size_t(c)], last = im.grid.first[size_t(c) + 1];
+      im.block_first[size_t(c) + 1] = im.block_first[size_t(c)] + (last - first + 3) / 4;
+      for (int e = first; e < last; e += 4) {
+        FloatBlock b{};
+        for (int l = 0; l < 4 && e + l < last; ++l) {
+          const CellPlane& cp = im.cell_planes[size_t(e + l)];
+          const Eigen::Vector3d centre = cp.centre - o;
+          b.nx[l] = float(cp.n.x()), b.ny[l] = float(cp.n.y()), b.nz[l] = float(cp.n.z());
+          b.c[l] = float(cp.c - cp.n.dot(o));
+          b.cx[l] = float(centre.x()), b.cy[l] = float(centre.y()), b.cz[l] = float(centre.z());
+          b.reach[l] = float_up(cp.radius + im.float_slack * cp.corner_pad);
+        }
+        im.blocks.push_back(b);
+      }
+    }
   }
 }
 
@@ -251,6 +389,48 @@ SweptHit SweptPointScalpCollider::query(const Eigen::Vector3d& p0, const Eigen::
     // of its plane and not both on it within their edge slack
     // (segment_triangle_contact's first tests), or when the point where it
     // meets the plane is beyond the prism (not for a grazing segment).
+    // Each cell's entries are first tested four at a time in float
+    // (lanes_kept), which drops, with margin, a subset of what these tests
+    // drop; the rest are tested here in double.
+    const double front = im.shell.tolerance_m + best.slack, back = -im.shell.thickness_m - best.slack;
+    const double slack0 = edge_slack(p0);
+    const Eigen::Vector3d d = p1 - p0;
+    const double grazing2 = 1e-12 * d.squaredNorm();  // (sp - sq)^2 under this: the segment within 1e-6 rad of the plane
+    const auto exact = [&](int e) {
+      const CellPlane& cp = im.cell_planes[size_t(e)];
+      const double sp = cp.n.dot(p0) - cp.c, sq = cp.n.dot(p1) - cp.c;  // plane_side's arithmetic
+      const bool one_side = (sp > 0 && sq > 0) || (sp < 0 && sq < 0);
+      if (!(std::abs(sp) <= slack0 && std::abs(sq) <= best.slack)) {  // not both on the plane
+        if (one_side) {  // no crossing: only p1 in the shell
+          if (sq > front || sq < back || beyond_prism(cp, p1, 0, best.slack)) return;
+        } else if ((sp - sq) * (sp - sq) > grazing2) {  // a crossing, not grazing: where it meets the plane
+          if (beyond_prism(cp, p0 + (sp / (sp - sq)) * d, kCrossingPad_m, best.slack) &&
+              (sq > front || sq < back || beyond_prism(cp, p1, 0, best.slack)))
+            return;
+        }
+      }
+      best.offer(im.planes[size_t(cp.face)], cp.face, sp, sq);
+    };
+    // The float filter's query, made at the first listed cell; none when
+    // p1's edge slack is beyond what the blocks' reach allows for.
+    FloatQuery fq;
+    int filter = best.slack <= im.float_slack ? 0 : -1;  // 0: not made yet, 1: made, -1: off
+    const auto make_filter = [&] {
+      const Eigen::Vector3d a = p0 - im.grid.origin, b = p1 - im.grid.origin;
+      const double scale = std::max({im.float_scale, a.cwiseAbs().maxCoeff(), b.cwiseAbs().maxCoeff()});
+      const double e = kFloatMargin * scale + slack0 + best.slack;
+      for (int k = 0; k < 3; ++k) fq.p0[k] = float(a[k]), fq.p1[k] = float(b[k]);
+      const double length = d.norm() * (1 + 1e-15), delta = kFloatMargin * scale;
+      for (int k = 0; k < 3; ++k) fq.d[k] = float(d[k]);
+      fq.e = float_up(e), fq.front = float_up(front + e), fq.back = float_down(back - e);
+      fq.delta = float_up(delta), fq.length = float_up(length);
+      // Clear: over 4 e, and (sp - sq)^2 over grazing2 in double too.
+      fq.clear = float_up(4 * e + 2e-6 * length);
+      // The float point's own rounding (t's and t d's: under 8 float ulps
+      // of |d|, taken as 16) and the double path's crossing pad.
+      fq.at_delta = float_up(delta + 1e-6 * length + kCrossingPad_m), fq.at_spread = float_up(6 * e * length);
+      filter = 1;
+    };
     // A long segment (a mass's segment from its parent, when a contact is
     // checked at rest length) is taken in pieces about a cell long, each
     // piece's box its cells, as a diagonal segment's box would hold many
@@ -259,10 +439,6 @@ SweptHit SweptPointScalpCollider::query(const Eigen::Vector3d& p0, const Eigen::
     // the segment shares a cell with one; cells the piece before covered
     // are not read again (along a straight segment, a cell two pieces back
     // is in the piece between).
-    const double front = im.shell.tolerance_m + best.slack, back = -im.shell.thickness_m - best.slack;
-    const double slack0 = edge_slack(p0);
-    const Eigen::Vector3d d = p1 - p0;
-    const double grazing2 = 1e-12 * d.squaredNorm();  // (sp - sq)^2 under this: the segment within 1e-6 rad of the plane
     const double cells_long = d.cwiseAbs().maxCoeff() * im.grid.inv_cell;  // NaN and inf: 64 pieces, none on the grid
     const int pieces = cells_long < 64 ? std::max(1, int(cells_long)) : 64;
     Eigen::Vector3i seen0(1, 1, 1), seen1(0, 0, 0);  // the piece before's cells (none)
@@ -279,20 +455,15 @@ SweptHit SweptPointScalpCollider::query(const Eigen::Vector3d& p0, const Eigen::
             if ((at.array() >= seen0.array()).all() && (at.array() <= seen1.array()).all()) continue;
             const int c = im.grid.cell(i, j, k);
             if (!im.grid.any(c)) continue;
-            for (int e = im.grid.first[size_t(c)]; e < im.grid.first[size_t(c) + 1]; ++e) {
-              const CellPlane& cp = im.cell_planes[size_t(e)];
-              const double sp = cp.n.dot(p0) - cp.c, sq = cp.n.dot(p1) - cp.c;  // plane_side's arithmetic
-              const bool one_side = (sp > 0 && sq > 0) || (sp < 0 && sq < 0);
-              if (!(std::abs(sp) <= slack0 && std::abs(sq) <= best.slack)) {  // not both on the plane
-                if (one_side) {  // no crossing: only p1 in the shell
-                  if (sq > front || sq < back || beyond_prism(cp, p1, 0, best.slack)) continue;
-                } else if ((sp - sq) * (sp - sq) > grazing2) {  // a crossing, not grazing: where it meets the plane
-                  if (beyond_prism(cp, p0 + (sp / (sp - sq)) * d, kCrossingPad_m, best.slack) &&
-                      (sq > front || sq < back || beyond_prism(cp, p1, 0, best.slack)))
-                    continue;
-                }
-              }
-              best.offer(im.planes[size_t(cp.face)], cp.face, sp, sq);
+            const int first = im.grid.first[size_t(c)], last = im.grid.first[size_t(c) + 1];
+            if (filter < 0) {
+              for (int e = first; e < last; ++e) exact(e);
+              continue;
+            }
+            if (filter == 0) make_filter();
+            for (int bl = im.block_first[size_t(c)], e = first; e < last; ++bl, e += 4) {
+              int kept = lanes_kept(im.blocks[size_t(bl)], fq) & ((1 << std::min(4, last - e)) - 1);
+              for (; kept != 0; kept &= kept - 1) exact(e + __builtin_ctz(unsigned(kept)));
             }
           }
       seen0 = c0, seen1 = c1;

@@ -482,19 +482,16 @@ TEST(SweptPointScalp, ContinuousNeverTunnelsWhereTheDiscreteTestDoes) {
   }
 }
 
-// A face is listed only in the grid cells its shell's prism may meet, not in
-// every cell of its box: no answer may change. Masses anywhere in and around
-// the shells of a fine, curved scalp (a 10 cm sphere's cap of 1.5-2 mm faces,
-// its cells about a face wide, as the scan's), from 0.5 mm in front to 0.5 mm
-// past the 2 mm shell, still or moving 0.5 or 3 mm; the box tree (no grid)
-// is the referee.
-TEST(SweptPointScalp, CellsListOnlyTheFacesWhosePrismMayMeetThem) {
+// A 10 cm sphere's cap of 28 560 faces 1.5-2 mm across (the scan scalp's
+// size), centred at `at`.
+TriMesh fine_cap(const Eigen::Vector3d& at) {
   TriMesh cap;
   const int rings = 60, segments = 240;
   for (int i = 0; i <= rings; ++i)
     for (int j = 0; j < segments; ++j) {
       const double th = 0.6 * M_PI * i / rings / 2, ph = 2 * M_PI * j / segments;
-      cap.vertices.emplace_back(0.1 * std::sin(th) * std::cos(ph), 0.1 * std::cos(th), 0.1 * std::sin(th) * std::sin(ph));
+      cap.vertices.push_back(at + Eigen::Vector3d(0.1 * std::sin(th) * std::cos(ph), 0.1 * std::cos(th),
+                                                  0.1 * std::sin(th) * std::sin(ph)));
     }
   for (int i = 0; i < rings; ++i)
     for (int j = 0; j < segments; ++j) {
@@ -502,6 +499,17 @@ TEST(SweptPointScalp, CellsListOnlyTheFacesWhosePrismMayMeetThem) {
       if (i > 0) cap.faces.emplace_back(a, d, b);
       cap.faces.emplace_back(a, c, d);
     }
+  return cap;
+}
+
+// A face is listed only in the grid cells its shell's prism may meet, not in
+// every cell of its box: no answer may change. Masses anywhere in and around
+// the shells of a fine, curved scalp (a 10 cm sphere's cap of 1.5-2 mm faces,
+// its cells about a face wide, as the scan's), from 0.5 mm in front to 0.5 mm
+// past the 2 mm shell, still or moving 0.5 or 3 mm; the box tree (no grid)
+// is the referee.
+TEST(SweptPointScalp, CellsListOnlyTheFacesWhosePrismMayMeetThem) {
+  const TriMesh cap = fine_cap(Eigen::Vector3d::Zero());
   const ShellParams shell;
   const SweptPointScalpCollider grid(cap, shell, SweptBroadPhase::face_grid);
   const SweptPointScalpCollider tree(cap, shell, SweptBroadPhase::box_tree);
@@ -526,5 +534,67 @@ TEST(SweptPointScalp, CellsListOnlyTheFacesWhosePrismMayMeetThem) {
   std::printf("fine cap of %zu faces: %d queries, %lld hits (%lld in a shell at the end), face grid and box tree identical\n",
               cap.faces.size(), queries, hits, shell_hits);
   EXPECT_GT(shell_hits, queries / 4);
+  EXPECT_LT(hits, queries);
+}
+
+// The cell entries are tested first in float32, four at a time, and a face
+// is dropped there only by margins that cover the float's rounding: no
+// answer may change. Masses within a few float ulps (7e-9 m at the cap's
+// 10 cm, from the grid's corner) of every boundary those tests decide on:
+// the shell's front (the surface) and back, the vertices (the prism's
+// reach), crossings through them and along the surface; on a cap where a
+// head sits (1.6 m up), so that the double tests' own rounding is a
+// head's. The box tree (no grid, no filter) is the referee.
+TEST(SweptPointScalp, CellPlanesInFloatDropNoFaceTheExactTestsKeep) {
+  const TriMesh cap = fine_cap(Eigen::Vector3d(0.03, 1.6, 0.05));
+  const ShellParams shell;
+  const SweptPointScalpCollider grid(cap, shell, SweptBroadPhase::face_grid);
+  const SweptPointScalpCollider tree(cap, shell, SweptBroadPhase::box_tree);
+  std::mt19937 rng(13);
+  std::uniform_int_distribution<int> face(0, static_cast<int>(cap.faces.size()) - 1), nm(-60, 60), corner(0, 2);
+  std::uniform_real_distribution<double> dir(-1, 1), move(0, 0.001), tilt(-2e-5, 2e-5);
+  // Each draw its own statement: the order of a call's arguments, or of +'s operands, is unspecified.
+  const auto random_dir = [&] {
+    Eigen::Vector3d v;
+    for (int k = 0; k < 3; ++k) v[k] = dir(rng);
+    return v.normalized();
+  };
+  const auto nudge = [&] {  // up to 60 nm in any direction
+    const double size = 1e-9 * nm(rng);
+    return Eigen::Vector3d(size * random_dir());
+  };
+  long long hits = 0, shell_hits = 0;
+  const int queries = 60000;
+  for (int i = 0; i < queries; ++i) {
+    const Tri t = tri(cap, face(rng));
+    const Eigen::Vector3d n = normal_of(t), at_corner = i % 2 ? t.a : corner(rng) == 0 ? t.b : t.c;
+    const Eigen::Vector3d on = i % 4 < 2 ? point_on(t, rng) : Eigen::Vector3d(at_corner + nudge());
+    const double level = i % 3 == 0 ? -shell.thickness_m : 0.0;  // the shell's back or its front
+    Eigen::Vector3d p1 = on + (level + 1e-9 * nm(rng)) * n;
+    const double far = move(rng);
+    Eigen::Vector3d p0 = p1;
+    switch (i % 5) {
+      case 0: break;                                       // still
+      case 1: p0 = p1 + far * n, p0 += nudge(); break;     // down onto it
+      case 2: p0 = p1 + far * random_dir(); break;         // from anywhere near
+      case 3: p0 = p1 + nudge(); break;                    // a few ulps away
+      case 4: {                                            // along the surface, or 20 um across it
+        const Eigen::Vector3d along = random_dir().cross(n).normalized();
+        const double across = i % 2 ? 1e-9 * nm(rng) : tilt(rng);
+        p0 = p1 + far * along + across * n;
+        break;
+      }
+    }
+    if (i / 5 % 2) std::swap(p0, p1);  // and the other way
+    const SweptHit g = grid.query(p0, p1), r = tree.query(p0, p1);
+    hits += g.hit, shell_hits += g.hit && g.t == 1;
+    ASSERT_EQ(g.hit, r.hit) << p0.transpose() << " -> " << p1.transpose() << " grid face " << g.face << " tree face " << r.face;
+    ASSERT_EQ(g.face, r.face) << i;
+    ASSERT_EQ(g.t, r.t);
+    ASSERT_EQ(g.point, r.point);
+  }
+  std::printf("boundaries in float's rounding: %d queries, %lld hits (%lld in a shell at the end), face grid and box tree identical\n",
+              queries, hits, shell_hits);
+  EXPECT_GT(hits, queries / 4);
   EXPECT_LT(hits, queries);
 }
