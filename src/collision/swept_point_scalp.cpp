@@ -216,8 +216,8 @@ struct SweptPointScalpCollider::Impl {
   std::vector<CellPlane> cell_planes;  // parallel to grid.faces
   std::vector<FloatBlock> blocks;      // cell c's entries, four a block: blocks[block_first[c], block_first[c + 1])
   std::vector<int> block_first;
-  double float_scale = 0;  // the largest coordinate of the blocks, from the origin
-  double float_slack = 0;  // the largest edge slack their reach allows for (p1's; larger: no filter)
+  double float_scale = 0;  // the grid's extent: the largest coordinate of the blocks, from the origin
+  double float_slack = 0;  // the edge slack of p1 their reach allows for (p1 farther out: no filter)
 };
 
 SweptPointScalpCollider::SweptPointScalpCollider(const TriMesh& scalp, const ShellParams& shell, SweptBroadPhase broad)
@@ -277,8 +277,8 @@ SweptPointScalpCollider::SweptPointScalpCollider(const TriMesh& scalp, const She
     };
     im.grid = build_face_grid(im.boxes, std::max(extents[extents.size() / 2], 1e-9), meets);
     for (const int f : im.grid.faces) im.cell_planes.push_back(prisms[size_t(f)]);
-    // The blocks: every coordinate from the origin, each corner of the
-    // faces' boxes within the grid's extent of it.
+    // The float blocks, coordinates from the grid's origin (so within the
+    // grid's extent, float_scale, whatever the head's placement).
     const Eigen::Vector3d o = im.grid.origin;
     Eigen::AlignedBox3d all;
     for (const auto& b : im.boxes) all.extend(b);
