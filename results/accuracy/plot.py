@@ -30,7 +30,7 @@ with open(os.path.join(dst, "summary.csv"), "w", newline="") as f:
     w.writeheader()
     for r in rows:
         w.writerow({k: (f"{x:.4g}" if isinstance(x, float) else x) for k, x in r.items()})
-json.dump({"made_by": "results/accuracy/run.sh", "rows": rows}, open(os.path.join(dst, "summary.json"), "w"), indent=1)
+json.dump({"made_by": sys.argv[3] if len(sys.argv) > 3 else "results/accuracy/run.sh", "rows": rows}, open(os.path.join(dst, "summary.json"), "w"), indent=1)
 
 scenes = sorted({r["scene"] for r in rows}, key=["demo", "table1", "violent"].index)
 fig, axes = plt.subplots(1, 3, figsize=(15, 4.5))
@@ -41,10 +41,15 @@ for ax, (key, label) in zip(axes, [("max_stretch_pct", "max stretch, % (target <
         mine = [r for r in rows if r["scene"] == sc]
         kept = [r for r in mine if r["variant"] == "kept" or r["variant"].startswith("passes_")]
         held = [r for r in mine if r["variant"].startswith("held_")]
-        ax.plot([r["ms_per_frame"] for r in kept], [r[key] for r in kept], "o-", color=f"C{i}", label=f"{sc}: kept, "
-                "then 4, 16, 64 passes")
+        if kept:
+            ax.plot([r["ms_per_frame"] for r in kept], [r[key] for r in kept], "o-", color=f"C{i}",
+                    label=f"{sc}: kept, then 4, 16, 64 passes")
         ax.plot([r["ms_per_frame"] for r in held], [r[key] for r in held], "s--", color=f"C{i}", mfc="none",
                 label=f"{sc}: held (support, 8 sweeps) + 4, 16, 64 passes")
+        swept = [r for r in mine if r["variant"].startswith("sweep_")]
+        if swept:
+            ax.plot([r["ms_per_frame"] for r in swept], [r[key] for r in swept], "^:", color=f"C{i}",
+                    label=f"{sc}: held + a sweep from the roots + 4, 16, 64 passes")
         for r in mine:
             if r["variant"] == "before":
                 ax.scatter(r["ms_per_frame"], r[key], marker="x", color=f"C{i}", s=60, label=f"{sc}: before")
@@ -58,7 +63,7 @@ for ax, (key, label) in zip(axes, [("max_stretch_pct", "max stretch, % (target <
     ax.grid(alpha=0.3)
 axes[0].legend(fontsize=7)
 fig.suptitle("Accuracy against cost: before issue 19 (x), lengths kept, then at most 4, 16 and 64 contact passes, "
-             "without and with hair held on hair")
+             "without and with hair held on hair (and a sweep from the roots first)")
 fig.tight_layout()
 fig.savefig(os.path.join(dst, "accuracy_vs_cost.png"), dpi=110)
 for r in rows:

@@ -30,6 +30,72 @@ int watch(HairState& s, BroadPhase method, double tolerance_m, int threads, std:
   return under;
 }
 
+// The sweep of contact_and_length_passes' sweep_first (contact_passes.h).
+// Within one mass index the strands run in parallel: each writes only its own
+// mass of that index and reads lower indices, which no one writes any more,
+// or `placed`, the index's masses before its pushes.
+void sweep_from_roots(HairState& s, const StepInputs& in, const std::vector<ClosePair>& pairs, double tolerance_m) {
+  const size_t n = size_t(s.masses_per_strand), total = s.x.size();
+  const int strands = s.strands();
+  // Each mass's watched neighbours (compressed rows, in the pairs' order).
+  std::vector<int> first(total + 1, 0), near(2 * pairs.size());
+  for (const ClosePair& p : pairs) ++first[size_t(p.i) + 1], ++first[size_t(p.j) + 1];
+  for (size_t i = 0; i < total; ++i) first[i + 1] += first[i];
+  std::vector<int> fill(first.begin(), first.end() - 1);
+  for (const ClosePair& p : pairs) near[size_t(fill[size_t(p.i)]++)] = p.j, near[size_t(fill[size_t(p.j)]++)] = p.i;
+
+  const ScalpContact::StepPoses end_poses(in.pose1, in.pose1);
+  const double target = (1 + kPairMargin) * tolerance_m;
+  std::vector<char> moved(static_cast<size_t>(strands), 0);  // a mass of the strand has moved
+  std::vector<Eigen::Vector3d> placed(static_cast<size_t>(strands));
+  const auto at_length = [&](size_t i, const Eigen::Vector3d& x) {
+    const Eigen::Vector3d d = x - s.x[i - 1];
+    const double len = d.norm();
+    return Eigen::Vector3d(s.x[i - 1] + s.rest(i) * (len > 0 ? Eigen::Vector3d(d / len) : Eigen::Vector3d(0, -1, 0)));
+  };
+  for (size_t m = 1; m < n; ++m) {
+    parallel_ranges(in.threads, strands, 64, [&](int a, int b) {
+      for (size_t k = size_t(a); k < size_t(b); ++k) {
+        const size_t i = k * n + m;
+        if (moved[k]) s.x[i] = at_length(i, s.x[i]);
+        placed[k] = s.x[i];
+      }
+    });
+    parallel_ranges(in.threads, strands, 64, [&](int a, int b) {
+      for (size_t k = size_t(a); k < size_t(b); ++k) {
+        const size_t i = k * n + m;
+        // Where a mass of this index or lower is: placed, or before its pushes.
+        const auto where = [&](size_t q) -> const Eigen::Vector3d& { return q % n == m ? placed[q / n] : s.x[q]; };
+        // Its tangent from its parent (a root's: to its first mass).
+        const auto tangent = [&](size_t q) {
+          const Eigen::Vector3d t =
+              q % n == 0 ? Eigen::Vector3d(where(q + 1) - s.x[q]) : Eigen::Vector3d(where(q) - s.x[q - 1]);
+          const double len = t.norm();
+          return len > 0 ? Eigen::Vector3d(t / len) : Eigen::Vector3d::Zero();
+        };
+        Eigen::Vector3d x = placed[k];
+        bool pushed = false;
+        for (int r = first[i]; r < first[i + 1]; ++r) {
+          const size_t q = size_t(near[size_t(r)]);
+          if (q % n > m) continue;  // further out: it parts from this mass when its index comes
+          const Eigen::Vector3d d = x - where(q);
+          const double len = d.norm();
+          if (len >= tolerance_m) continue;
+          Eigen::Vector3d t = x - s.x[i - 1];
+          t /= std::max(t.norm(), 1e-300);
+          const PairParting part = pair_parting(d, len, target, PushAlong::across_strands, t, tangent(q));
+          x = at_length(i, x + (q % n == m ? 0.5 : 1.0) * part.by * part.u);
+          pushed = true;
+        }
+        if (!pushed && !moved[k]) continue;
+        s.x[i] = x;
+        moved[k] = 1;
+        if (in.scalp) keep_mass_outside(*in.scalp, end_poses, s, i);
+      }
+    });
+  }
+}
+
 }  // namespace
 
 void restore_lengths_outside(HairState& s, const StepInputs& in) {
@@ -41,11 +107,17 @@ void restore_lengths_outside(HairState& s, const StepInputs& in) {
 }
 
 PassesStats contact_and_length_passes(HairState& s, const StepInputs& in, BroadPhase method, double tolerance_m,
-                                      int passes) {
+                                      int passes, bool sweep_first) {
   PassesStats st;
   std::vector<ClosePair> pairs;
   st.pairs_found = watch(s, method, tolerance_m, in.threads, pairs);
   if (st.pairs_found == 0) return st;
+  if (sweep_first) {
+    sweep_from_roots(s, in, pairs, tolerance_m);
+    ++st.looks;
+    if (watch(s, method, tolerance_m, in.threads, pairs) == 0) return st;
+  }
+  const int most_looks = st.looks + kLooksAgain;
   const ScalpContact::StepPoses end_poses(in.pose1, in.pose1);
   const StepInputs no_scalp;  // the pushes skip the scalp: the lengths after them keep it
   const size_t n = size_t(s.masses_per_strand);
@@ -56,7 +128,7 @@ PassesStats contact_and_length_passes(HairState& s, const StepInputs& in, BroadP
                PushAlong::across_strands);
     if (moved.empty()) {
       // The watched pairs are apart: look again, for pairs the rounds brought together.
-      if (st.looks == 1 + kLooksAgain || watch(s, method, tolerance_m, in.threads, pairs) == 0) break;
+      if (st.looks == most_looks || watch(s, method, tolerance_m, in.threads, pairs) == 0) break;
       ++st.looks;
       continue;
     }

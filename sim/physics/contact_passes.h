@@ -23,6 +23,17 @@
 // on the thread count. Measured in results/accuracy/: dense hair needs many
 // rounds (the demo's 300 strands 68 to 100 a step to converge, in a trial
 // without a cap).
+//
+// With `sweep_first`, the watched pairs are first met in one sweep of
+// follow-the-leader from the roots, mass index by mass index over all
+// strands: each mass back at rest length from its parent if the parent
+// moved, then parted from every watched neighbour under the tolerance whose
+// index is lower (placed already: the mass takes the whole push) or the same
+// (half each, both read from before the index's pushes), and put back at
+// rest length after each push, then kept outside the scalp. A neighbour
+// further out is left to part from it when its own index comes. A push is
+// never undone by a restoration from nearer the root, as a round's can be;
+// then the pairs are found again and the rounds go on from there.
 #include "collision/hair_broad_phase.h"
 #include "sim/physics/integrators.h"
 
@@ -35,11 +46,11 @@ inline constexpr int kLooksAgain = 4;        // times the pairs are found again 
 struct PassesStats {
   int pairs_found = 0;  // under the tolerance at the step's end, before the rounds
   int rounds = 0;       // rounds run
-  int looks = 1;        // times the pairs were found
+  int looks = 1;        // times the pairs were found (after the sweep too)
 };
 
 PassesStats contact_and_length_passes(HairState& s, const StepInputs& in, BroadPhase method, double tolerance_m,
-                                      int passes);
+                                      int passes, bool sweep_first = false);
 
 // Every strand from its root outwards: each mass at rest length from its
 // parent and outside the scalp (the head at in.pose1).

@@ -22,15 +22,6 @@ void paper_response(HairState& s, const HairPhysics& p, const std::vector<CloseP
     if (!s.is_root(size_t(i))) s.v[size_t(i)] *= c * dt / s.mass_kg;  // zeroed, then the force for one step
 }
 
-// The unit tangent of mass i's strand (from the mass before it to the one
-// after, at a root or a tip from the mass itself).
-Eigen::Vector3d strand_tangent(const HairState& s, size_t i) {
-  const size_t n = size_t(s.masses_per_strand), base = i / n * n;
-  const Eigen::Vector3d t = s.x[i + 1 < base + n ? i + 1 : i] - s.x[i > base ? i - 1 : i];
-  const double len = t.norm();
-  return len > 0 ? Eigen::Vector3d(t / len) : Eigen::Vector3d::Zero();
-}
-
 // d less its part along unit tangents a and b (the plane they span, or the
 // line when they are within a milliradian of parallel): the part of a
 // pair's join across both strands.
@@ -42,6 +33,27 @@ Eigen::Vector3d across_strands(const Eigen::Vector3d& d, const Eigen::Vector3d& 
 }
 
 }  // namespace
+
+Eigen::Vector3d strand_tangent(const HairState& s, size_t i) {
+  const size_t n = size_t(s.masses_per_strand), base = i / n * n;
+  const Eigen::Vector3d t = s.x[i + 1 < base + n ? i + 1 : i] - s.x[i > base ? i - 1 : i];
+  const double len = t.norm();
+  return len > 0 ? Eigen::Vector3d(t / len) : Eigen::Vector3d::Zero();
+}
+
+PairParting pair_parting(const Eigen::Vector3d& d, double len, double target, PushAlong along,
+                         const Eigen::Vector3d& ti, const Eigen::Vector3d& tj) {
+  // Two masses at one point part along X (any fixed way: they must part).
+  PairParting out{len > 0 ? Eigen::Vector3d(d / len) : Eigen::Vector3d::UnitX(), target - len};
+  if (along == PushAlong::across_strands && len > 0) {
+    // The offset along the strands kept, the part across them lengthened
+    // until the join is at the target (target > len > the offset's length).
+    const Eigen::Vector3d side = across_strands(d, ti, tj);
+    const double p = side.norm();
+    if (p > 1e-3 * len) out = {side / p, std::sqrt(target * target - (len * len - p * p)) - p};
+  }
+  return out;
+}
 
 void push_apart(HairState& s, const std::vector<ClosePair>& pairs, double tolerance_m, const StepInputs& in,
                 bool velocities, std::vector<int>* moved_out, double push_to_m, PushAlong along) {
@@ -62,16 +74,11 @@ void push_apart(HairState& s, const std::vector<ClosePair>& pairs, double tolera
     if (len >= tolerance_m || wi + wj == 0) continue;
     for (const size_t k : {i, j})
       if (!s.is_root(k) && !is_moved[k]) is_moved[k] = 1, before[k] = s.x[k], moved.push_back(int(k));
-    // Two masses at one point part along X (any fixed way: they must part).
-    Eigen::Vector3d u = len > 0 ? Eigen::Vector3d(d / len) : Eigen::Vector3d::UnitX();
-    double push = (target - len) / (wi + wj);
-    if (along == PushAlong::across_strands && len > 0) {
-      // The offset along the strands kept, the part across them lengthened
-      // until the join is at the target (target > len > the offset's length).
-      const Eigen::Vector3d side = across_strands(d, strand_tangent(s, i), strand_tangent(s, j));
-      const double p = side.norm();
-      if (p > 1e-3 * len) u = side / p, push = (std::sqrt(target * target - (len * len - p * p)) - p) / (wi + wj);
-    }
+    Eigen::Vector3d ti = Eigen::Vector3d::Zero(), tj = ti;
+    if (along == PushAlong::across_strands) ti = strand_tangent(s, i), tj = strand_tangent(s, j);
+    const PairParting part = pair_parting(d, len, target, along, ti, tj);
+    const Eigen::Vector3d& u = part.u;
+    const double push = part.by / (wi + wj);
     s.x[i] -= wi * push * u;
     s.x[j] += wj * push * u;
     if (!velocities) continue;

@@ -332,6 +332,11 @@ const Key<Scene> kCollisionKeys[] = {
         "after each substep, at most this many rounds of the step's hair pairs pushed apart across their strands and "
         "lengths restored from the roots with the scalp kept outside, instead of the hair response before the step "
         "(sim/physics/contact_passes.h); 0: none"),
+    key<&Scene::collision, &CollisionSpec::contact_sweep>(
+        "contact_sweep", "", kAnyFinite,
+        "with contact_passes: before the rounds, one sweep of follow-the-leader from the roots, mass index by "
+        "mass index, parts each mass from its watched neighbours nearer their roots at rest length from its parent "
+        "(sim/physics/contact_passes.h)"),
     key<&Scene::collision, &CollisionSpec::hair_support>(
         "hair_support", "", closed(0, 200),
         "before each substep, this many Gauss-Seidel sweeps over the close hair pairs hold hair lying on hair "

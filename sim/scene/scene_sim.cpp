@@ -91,6 +91,7 @@ SceneSim::SceneSim(const Scene& sc, const Package& package, PoseAt pose) : physi
       settle.hair = broad_phase(sc.collision.hair);
       settle.hair_tolerance_m = sc.collision.hair_tolerance_m;
       settle.contact_passes = sc.collision.contact_passes;
+      settle.contact_sweep = sc.collision.contact_sweep;
       settle.hair_support = sc.collision.hair_support;
     }
     Stepper(settle, [start](double) { return start; }).frame(s_);
@@ -110,6 +111,7 @@ SceneSim::SceneSim(const Scene& sc, const Package& package, PoseAt pose) : physi
   run.hair_tolerance_m = sc.collision.hair_tolerance_m;
   run.in.keep_lengths = sc.collision.keep_lengths;
   run.contact_passes = sc.collision.contact_passes;
+  run.contact_sweep = sc.collision.contact_sweep;
   run.hair_support = sc.collision.hair_support;
   run.hair_continuous = sc.collision.hair_continuous;
   stepper_ = std::make_unique<Stepper>(run, std::move(pose));

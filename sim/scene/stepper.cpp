@@ -32,7 +32,9 @@ FrameStats Stepper::substep(HairState& s) {
   out.scalp_contacts = step(setup_.integrator, s, in, scratch_).scalp_contacts;
   if (passes) {
     last_pairs_ = out.hair_pairs =
-        contact_and_length_passes(s, in, *setup_.hair, setup_.hair_tolerance_m, setup_.contact_passes).pairs_found;
+        contact_and_length_passes(s, in, *setup_.hair, setup_.hair_tolerance_m, setup_.contact_passes,
+                                  setup_.contact_sweep)
+            .pairs_found;
   }
   if (setup_.hair_continuous) {
     const CrossingStats c = prevent_crossings(s, start_, in.pose1 * in.pose0.inverse(), in.dt);

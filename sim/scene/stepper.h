@@ -32,6 +32,7 @@ struct StepperSetup {
   double hair_tolerance_m = 0.002;
   bool hair_once_per_frame = false;  // the paper's Table 1 timing: hair-hair once a frame, before its substeps
   int contact_passes = 0;  // after each substep: up to this many rounds of hair contacts and lengths (contact_passes.h)
+  bool contact_sweep = false;  // the rounds start with a sweep from the roots (contact_passes.h)
   int hair_support = 0;    // before each substep: sweeps holding hair on hair against its gravity (hair_support.h)
   bool hair_continuous = false;  // last in each substep: no strand passes through another (hair_crossings.h)
 };

@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <utility>
 
 #include "sim/physics/contact_passes.h"
 #include "sim/physics/hair_support.h"
@@ -195,6 +197,49 @@ TEST(HairContact, ContactPassesSeparateLayeredStrandsAndKeepTheirLengths) {
     if (!s.is_root(i)) {
       EXPECT_NEAR((s.x[i] - s.x[i - 1]).norm(), 0.003, 1e-12) << i;
     }
+}
+
+// The sweep from the roots before the rounds (contact_passes.h, sweep_first), on the layered
+// strands above and on rows of 12 and 160 strands fanned through each other: where one round leaves
+// pairs under the tolerance, the sweep and one round leave fewer, every segment at rest length, and
+// the answer is the same bit for bit on one thread and on two (160 strands run in pieces).
+TEST(HairContact, SweepFromTheRootsPartsPairsAtRestLengthOnAnyThreadCount) {
+  const auto strands = [](int count, double spread) {
+    HairState s;
+    s.masses_per_strand = 30, s.rest_length_m = 0.003, s.mass_kg = 1e-5;
+    for (int k = 0; k < count; ++k) {
+      const double a = spread * (k - 0.5 * (count - 1));
+      const Eigen::Vector3d root(0.0025 * k, 0, 0.0004 * (k % 3)), dir = Eigen::Vector3d(-a, -1, 0.3 * a).normalized();
+      s.root_head.push_back(root), s.normal_head.push_back(Eigen::Vector3d::UnitY());
+      for (int m = 0; m < 30; ++m) s.x.push_back(root + m * 0.003 * dir);
+    }
+    s.v.assign(s.x.size(), Eigen::Vector3d::Zero());
+    return s;
+  };
+  HairPhysics p;
+  StepInputs in;
+  in.physics = &p;
+  const auto under = [](HairState& t) { return find_close_pairs(t, BroadPhase::exhaustive, 0.002 * (1 - 1e-3), 1).size(); };
+  for (const auto& [count, spread] : {std::pair{12, 0.05}, {12, 0.2}, {160, 0.01}}) {
+    const HairState start = strands(count, spread);
+    HairState round = start, swept = start, swept_2 = start;
+    contact_and_length_passes(round, in, BroadPhase::uniform_grid, 0.002, 1);
+    const PassesStats st = contact_and_length_passes(swept, in, BroadPhase::uniform_grid, 0.002, 1, true);
+    in.threads = 2;
+    contact_and_length_passes(swept_2, in, BroadPhase::uniform_grid, 0.002, 1, true);
+    in.threads = 1;
+    HairState before = start;
+    EXPECT_EQ(size_t(st.pairs_found), find_close_pairs(before, BroadPhase::exhaustive, 0.002, 1).size()) << spread;
+    EXPECT_GT(under(round), 0u) << spread << ": one round should leave pairs, or the test shows nothing";
+    EXPECT_LT(under(swept), under(round)) << spread;
+    EXPECT_EQ(swept.x, swept_2.x) << spread;
+    for (size_t i = 1; i < swept.x.size(); ++i)
+      if (!swept.is_root(i)) {
+        EXPECT_NEAR((swept.x[i] - swept.x[i - 1]).norm(), 0.003, 1e-12) << i;
+      }
+    std::printf("spread %.2f: found %d, one round leaves %zu, the sweep and one round %zu\n", spread, st.pairs_found,
+                under(round), under(swept));
+  }
 }
 
 // Hair resting on hair (sim/physics/hair_support.h): three strands' masses stacked 2 mm apart above
