@@ -53,6 +53,14 @@ double explicit_spring_stiffness(const HairPhysics& p);  // that k, N/m
 // The substeps a frame of frame_s needs to step at 0.8 of that limit.
 int explicit_spring_substeps(const HairPhysics& p, double mass_kg, double frame_s);
 
+// ftl takes the bending springs (HairPhysics::bending_n_per_m) explicitly, in
+// its prediction, and past k_b dt^2 / m = this the hair kinks into tangles
+// with no other sign: on the demo's scene at 2 to 32 substeps (README), the
+// mean turn between segments at 0.5 is within 11 % of the chain's without
+// bending, at 1 up to 1.7x it, at 3 up to 15x. step() refuses it, naming the
+// step and the bending that would do.
+inline constexpr double kFtlBendingLimit = 0.5;
+
 struct StepInputs {
   const HairPhysics* physics = nullptr;
   Eigen::Isometry3d pose0 = Eigen::Isometry3d::Identity(), pose1 = Eigen::Isometry3d::Identity();  // head -> world

@@ -208,7 +208,9 @@ const Key<Scene> kHairKeys[] = {
     key<&Scene::physics, &HairPhysics::spring_damping_n_s_per_m>("spring_damping_n_s_per_m", "N s/m", kNonNegative,
                                                                  "along each spring, on the relative velocity"),
     key<&Scene::physics, &HairPhysics::bending_n_per_m>("bending_n_per_m", "N/m", kNonNegative,
-                                                        "spring between masses i and i + 2 (0: the paper's, none)"),
+                                                        "spring between masses i and i + 2 (0: the paper's, none); ftl "
+                                                        "takes it explicitly and refuses more than 0.5 m / dt^2 "
+                                                        "(m a mass, dt the substep), past which it kinks the hair"),
     choice<&Scene::representation>("representation", kRepresentationNames,
                                    "strands: a skeleton per root; clusters: three per root (the paper's cylinders)"),
     key<&Scene::hair, &GrowParams::seed>("seed", "", kAnyFinite, "every random choice in growing the hair"),

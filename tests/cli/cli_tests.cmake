@@ -337,6 +337,13 @@ cli_test(hairsim.blow_up_named 2 "blew up at frame [0-9]+: strand [0-9]+, mass [
          ${HAIRSIM} run --scene ${PKG}/scenes/blow_up.json --out ${PKG}/run_blow_up)
 set_tests_properties(cli.hairsim.blow_up_named PROPERTIES FIXTURES_REQUIRED synthetic_package
                      ENVIRONMENT "EXPECT_ABSENT=${PKG}/run_blow_up")
+# ftl takes bending explicitly: past its limit the hair kinks into tangles with no other sign, so
+# the run stops, naming the bending, the step and the substeps that would do, and writes nothing.
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/cli/scenes/stiff_bending.json.in ${PKG}/scenes/stiff_bending.json @ONLY)
+cli_test(hairsim.ftl_stiff_bending_refused 2 "hair.bending_n_per_m 0.5 N/m is taken explicitly by the ftl integrator.*kinks.*time.substeps up by" 60
+         ${HAIRSIM} run --scene ${PKG}/scenes/stiff_bending.json --out ${PKG}/run_stiff_bending)
+set_tests_properties(cli.hairsim.ftl_stiff_bending_refused PROPERTIES FIXTURES_REQUIRED synthetic_package
+                     ENVIRONMENT "EXPECT_ABSENT=${PKG}/run_stiff_bending")
 # A scene that names only its hair and motion runs with the defaults (ftl, projection, swept): no
 # mass ends a frame inside the head. The paper's contact response with its forces at their
 # defaults (0) lets the hair sink in (1 954 of 2 340 masses in a 2 s run): the run says so and why.

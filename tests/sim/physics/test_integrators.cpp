@@ -10,7 +10,9 @@
 #include <cmath>
 #include <numeric>
 #include <random>
+#include <string>
 
+#include "core/error.h"
 #include "sim/physics/forces.h"
 #include "strands.h"
 
@@ -265,4 +267,48 @@ TEST(Integrators, FtlStrandOrderIsByRootAndChangesNothing) {
   EXPECT_EQ(by_root.strand_order, order);
   EXPECT_EQ(a.x, b.x);
   EXPECT_EQ(a.v, b.v);
+}
+
+// ftl's bending is explicit (integrators.h, kFtlBendingLimit): 20 strands hanging from a 10 cm
+// sphere shaken 40 deg at 1.5 Hz for 2 s (the demo's shake), at 1/120 s: with bending springs at
+// 0.9x the limit the mean turn between segments stays within 1.5x the unbent chains'; at 1.1x
+// step() refuses, naming the step and the bending that would do. (With the refusal
+// lifted, when the limit was set: 1.03 deg unbent, 1.03 at 0.9x, 2x and 3x, 18.8 at 6x. Free
+// strands kink later than hair on a head, whose contacts start the kinks: README.)
+TEST(Integrators, FtlStepsBendingUpToItsExplicitLimitAndRefusesPastIt) {
+  const auto mean_turn_deg = [](double bending_ratio) {
+    HairState s = test::hanging_strands(20);
+    HairPhysics p;
+    StepInputs in;
+    in.physics = &p, in.dt = 1.0 / 120;
+    p.bending_n_per_m = bending_ratio * kFtlBendingLimit * s.mass_kg / (in.dt * in.dt);
+    const auto pose = [](double t) {
+      return Eigen::Isometry3d(Eigen::AngleAxisd(40 * M_PI / 180 * std::sin(2 * M_PI * 1.5 * t), Eigen::Vector3d::UnitX()));
+    };
+    StepScratch w;
+    for (int i = 0; i < 240; ++i) {
+      in.pose0 = pose(i * in.dt), in.pose1 = pose((i + 1) * in.dt);
+      step(Integrator::ftl, s, in, w);
+    }
+    double sum = 0;
+    int count = 0;
+    for (size_t i = 1; i + 1 < s.x.size(); ++i)
+      if (!s.is_root(i) && !s.is_root(i + 1)) {
+        const double c = (s.x[i] - s.x[i - 1]).normalized().dot((s.x[i + 1] - s.x[i]).normalized());
+        sum += std::acos(std::clamp(c, -1.0, 1.0)), ++count;
+      }
+    return sum / count * 180 / M_PI;
+  };
+  const double unbent = mean_turn_deg(0), bent = mean_turn_deg(0.9);
+  std::printf("ftl, 20 strands shaken 2 s at 1/120 s: mean turn %.2f deg unbent, %.2f deg at 0.9x the limit\n", unbent,
+              bent);
+  EXPECT_LT(bent, 1.5 * unbent);
+  try {
+    mean_turn_deg(1.1);
+    FAIL() << "bending past ftl's explicit limit was stepped";
+  } catch (const Error& e) {
+    const std::string text = e.what();
+    for (const char* word : {"hair.bending_n_per_m", "time.substeps", "kinks"})
+      EXPECT_NE(text.find(word), std::string::npos) << word << " not in: " << text;
+  }
 }
