@@ -39,6 +39,9 @@ std::vector<ClosePair> find_close_pairs(HairState& s, BroadPhase method, double 
 // side-by-side strands part sideways and neither slides along the other
 // (along the join when its part across them is under a thousandth of it).
 enum class PushAlong { join, across_strands };
+void push_apart(HairState& s, const std::vector<ClosePair>& pairs, double tolerance_m, const StepInputs& in,
+                bool velocities, std::vector<int>* moved = nullptr, double push_to_m = 0,
+                PushAlong along = PushAlong::join);
 
 // How a pair parts to the distance `target` (> len, its join d's length):
 // along u by `by` in all, shared by the two masses (push_apart's rule;
@@ -53,8 +56,5 @@ PairParting pair_parting(const Eigen::Vector3d& d, double len, double target, Pu
 // The unit tangent of mass i's strand (from the mass before it to the one
 // after, at a root or a tip from the mass itself).
 Eigen::Vector3d strand_tangent(const HairState& s, size_t i);
-void push_apart(HairState& s, const std::vector<ClosePair>& pairs, double tolerance_m, const StepInputs& in,
-                bool velocities, std::vector<int>* moved = nullptr, double push_to_m = 0,
-                PushAlong along = PushAlong::join);
 
 }  // namespace hairlod
