@@ -6,9 +6,7 @@
 # top folder; makes the packages it needs (as results/table1 and results/lod do).
 #   results/accuracy/run.sh
 source "$(dirname "$0")/../run_common.sh"
-[ -f build/demo/package/head.glb ] || "$bin/scalp_tools" preprocess --input build/assets/synthetic_head.obj --out build/demo/package > /dev/null
-[ -f build/table1/package/head.glb ] || "$bin/scalp_tools" preprocess --scalp-triangles 104 --out build/table1/package > /dev/null
-[ -f build/lod/scan_package/head.glb ] || "$bin/scalp_tools" preprocess --input "$scan" --roots 100000 --out build/lod/scan_package > /dev/null
+source results/accuracy/packages.sh
 mkdir -p build/accuracy
 /usr/bin/python3 results/accuracy/scenes.py . > build/accuracy/variants.txt
 for round in 1 2 3; do

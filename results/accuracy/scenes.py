@@ -36,22 +36,21 @@ def scenes(top):
     return {"demo": demo, "table1": table1, "violent": violent}
 
 
-# name: (keep_lengths, contact_passes, hair_support sweeps, contact_sweep)
-VARIANTS = {"before": (False, 0, 0, False), "kept": (True, 0, 0, False), "passes_4": (True, 4, 0, False),
-            "passes_16": (True, 16, 0, False), "passes_64": (True, 64, 0, False), "held_4": (True, 4, 8, False),
-            "held_16": (True, 16, 8, False), "held_64": (True, 64, 8, False)}
-SWEPT = {"sweep_4": (True, 4, 8, True), "sweep_16": (True, 16, 8, True), "sweep_64": (True, 64, 8, True)}
+# name: (keep_lengths, contact_passes, hair_support sweeps); SWEPT's also with contact_sweep
+VARIANTS = {"before": (False, 0, 0), "kept": (True, 0, 0), "passes_4": (True, 4, 0), "passes_16": (True, 16, 0),
+            "passes_64": (True, 64, 0), "held_4": (True, 4, 8), "held_16": (True, 16, 8), "held_64": (True, 64, 8)}
+SWEPT = {"sweep_4": (True, 4, 8), "sweep_16": (True, 16, 8), "sweep_64": (True, 64, 8)}
 
 if __name__ == "__main__":
     top = sys.argv[1] if len(sys.argv) > 1 else "."
     out = sys.argv[2] if len(sys.argv) > 2 else os.path.join(top, "build", "accuracy")
     os.makedirs(out, exist_ok=True)
     for name, scene in scenes(top).items():
-        for v, (keep, passes, support, sweep) in dict(VARIANTS, **SWEPT).items():
+        for v, (keep, passes, support) in dict(VARIANTS, **SWEPT).items():
             s = json.loads(json.dumps(scene))
             s["collision"]["keep_lengths"], s["collision"]["contact_passes"] = keep, passes
             s["collision"]["hair_support"] = support
-            if sweep:
+            if v in SWEPT:
                 s["collision"]["contact_sweep"] = True
             s.setdefault("outputs", {})["render_frames"] = []
             json.dump(s, open(os.path.join(out, f"{name}_{v}.json"), "w"), indent=1)

@@ -6,9 +6,7 @@
 # and accuracy_vs_cost.png (plot.py). Runs from the checkout's top folder.
 #   results/accuracy/sweep_run.sh
 source "$(dirname "$0")/../run_common.sh"
-[ -f build/demo/package/head.glb ] || "$bin/scalp_tools" preprocess --input build/assets/synthetic_head.obj --out build/demo/package > /dev/null
-[ -f build/table1/package/head.glb ] || "$bin/scalp_tools" preprocess --scalp-triangles 104 --out build/table1/package > /dev/null
-[ -f build/lod/scan_package/head.glb ] || "$bin/scalp_tools" preprocess --input "$scan" --roots 100000 --out build/lod/scan_package > /dev/null
+source results/accuracy/packages.sh
 out=build/accuracy_sweep
 mkdir -p "$out" results/accuracy/sweep
 /usr/bin/python3 results/accuracy/scenes.py . "$out" > /dev/null

@@ -9,15 +9,25 @@
 namespace hairlod {
 namespace {
 
+// Mass i's place at rest length from its parent, towards x.
+Eigen::Vector3d at_rest_length(const HairState& s, size_t i, const Eigen::Vector3d& x) {
+  const Eigen::Vector3d d = x - s.x[i - 1];
+  const double len = d.norm();
+  return s.x[i - 1] + s.rest(i) * (len > 0 ? Eigen::Vector3d(d / len) : Eigen::Vector3d(0, -1, 0));
+}
+
+Eigen::Vector3d unit(const Eigen::Vector3d& v) {
+  const double len = v.norm();
+  return len > 0 ? Eigen::Vector3d(v / len) : Eigen::Vector3d::Zero();
+}
+
 // Strand k from mass `from` (a global index; its root is never moved)
 // outwards: each mass at rest length from its parent, outside the scalp.
 void restore_lengths(HairState& s, const ScalpContact* scalp, const ScalpContact::StepPoses& end_poses, size_t k,
                      size_t from) {
   const size_t n = size_t(s.masses_per_strand), base = k * n;
   for (size_t i = std::max(from, base + 1); i < base + n; ++i) {
-    const Eigen::Vector3d d = s.x[i] - s.x[i - 1];
-    const double len = d.norm();
-    s.x[i] = s.x[i - 1] + s.rest(i) * (len > 0 ? Eigen::Vector3d(d / len) : Eigen::Vector3d(0, -1, 0));
+    s.x[i] = at_rest_length(s, i, s.x[i]);
     if (scalp) keep_mass_outside(*scalp, end_poses, s, i);
   }
 }
@@ -48,16 +58,11 @@ void sweep_from_roots(HairState& s, const StepInputs& in, const std::vector<Clos
   const double target = (1 + kPairMargin) * tolerance_m;
   std::vector<char> moved(static_cast<size_t>(strands), 0);  // a mass of the strand has moved
   std::vector<Eigen::Vector3d> placed(static_cast<size_t>(strands));
-  const auto at_length = [&](size_t i, const Eigen::Vector3d& x) {
-    const Eigen::Vector3d d = x - s.x[i - 1];
-    const double len = d.norm();
-    return Eigen::Vector3d(s.x[i - 1] + s.rest(i) * (len > 0 ? Eigen::Vector3d(d / len) : Eigen::Vector3d(0, -1, 0)));
-  };
   for (size_t m = 1; m < n; ++m) {
     parallel_ranges(in.threads, strands, 64, [&](int a, int b) {
       for (size_t k = size_t(a); k < size_t(b); ++k) {
         const size_t i = k * n + m;
-        if (moved[k]) s.x[i] = at_length(i, s.x[i]);
+        if (moved[k]) s.x[i] = at_rest_length(s, i, s.x[i]);
         placed[k] = s.x[i];
       }
     });
@@ -68,10 +73,7 @@ void sweep_from_roots(HairState& s, const StepInputs& in, const std::vector<Clos
         const auto where = [&](size_t q) -> const Eigen::Vector3d& { return q % n == m ? placed[q / n] : s.x[q]; };
         // Its tangent from its parent (a root's: to its first mass).
         const auto tangent = [&](size_t q) {
-          const Eigen::Vector3d t =
-              q % n == 0 ? Eigen::Vector3d(where(q + 1) - s.x[q]) : Eigen::Vector3d(where(q) - s.x[q - 1]);
-          const double len = t.norm();
-          return len > 0 ? Eigen::Vector3d(t / len) : Eigen::Vector3d::Zero();
+          return q % n == 0 ? unit(where(q + 1) - s.x[q]) : unit(where(q) - s.x[q - 1]);
         };
         Eigen::Vector3d x = placed[k];
         bool pushed = false;
@@ -81,10 +83,9 @@ void sweep_from_roots(HairState& s, const StepInputs& in, const std::vector<Clos
           const Eigen::Vector3d d = x - where(q);
           const double len = d.norm();
           if (len >= tolerance_m) continue;
-          Eigen::Vector3d t = x - s.x[i - 1];
-          t /= std::max(t.norm(), 1e-300);
-          const PairParting part = pair_parting(d, len, target, PushAlong::across_strands, t, tangent(q));
-          x = at_length(i, x + (q % n == m ? 0.5 : 1.0) * part.by * part.u);
+          const PairParting part =
+              pair_parting(d, len, target, PushAlong::across_strands, unit(x - s.x[i - 1]), tangent(q));
+          x = at_rest_length(s, i, x + (q % n == m ? 0.5 : 1.0) * part.by * part.u);
           pushed = true;
         }
         if (!pushed && !moved[k]) continue;

@@ -22,6 +22,15 @@ void paper_response(HairState& s, const HairPhysics& p, const std::vector<CloseP
     if (!s.is_root(size_t(i))) s.v[size_t(i)] *= c * dt / s.mass_kg;  // zeroed, then the force for one step
 }
 
+// The unit tangent of mass i's strand (from the mass before it to the one
+// after, at a root or a tip from the mass itself).
+Eigen::Vector3d strand_tangent(const HairState& s, size_t i) {
+  const size_t n = size_t(s.masses_per_strand), base = i / n * n;
+  const Eigen::Vector3d t = s.x[i + 1 < base + n ? i + 1 : i] - s.x[i > base ? i - 1 : i];
+  const double len = t.norm();
+  return len > 0 ? Eigen::Vector3d(t / len) : Eigen::Vector3d::Zero();
+}
+
 // d less its part along unit tangents a and b (the plane they span, or the
 // line when they are within a milliradian of parallel): the part of a
 // pair's join across both strands.
@@ -33,13 +42,6 @@ Eigen::Vector3d across_strands(const Eigen::Vector3d& d, const Eigen::Vector3d& 
 }
 
 }  // namespace
-
-Eigen::Vector3d strand_tangent(const HairState& s, size_t i) {
-  const size_t n = size_t(s.masses_per_strand), base = i / n * n;
-  const Eigen::Vector3d t = s.x[i + 1 < base + n ? i + 1 : i] - s.x[i > base ? i - 1 : i];
-  const double len = t.norm();
-  return len > 0 ? Eigen::Vector3d(t / len) : Eigen::Vector3d::Zero();
-}
 
 PairParting pair_parting(const Eigen::Vector3d& d, double len, double target, PushAlong along,
                          const Eigen::Vector3d& ti, const Eigen::Vector3d& tj) {

@@ -53,8 +53,4 @@ struct PairParting {
 PairParting pair_parting(const Eigen::Vector3d& d, double len, double target, PushAlong along,
                          const Eigen::Vector3d& ti, const Eigen::Vector3d& tj);
 
-// The unit tangent of mass i's strand (from the mass before it to the one
-// after, at a root or a tip from the mass itself).
-Eigen::Vector3d strand_tangent(const HairState& s, size_t i);
-
 }  // namespace hairlod

@@ -342,7 +342,7 @@ StepStats step(Integrator method, HairState& s, const StepInputs& in, StepScratc
   if (!s.shape_head.empty() && method != Integrator::ftl)
     throw Error(std::string("a styled or groomed hair's shape is held by the ftl integrator only, not ") +
                 integrator_name(method) + ": set \"integrator\": \"ftl\"");
-  if (method == Integrator::ftl && in.physics->bending_n_per_m * in.dt * in.dt / s.mass_kg > kFtlBendingLimit) {
+  if (method == Integrator::ftl && in.physics->bending_n_per_m > ftl_bending_limit_n_per_m(s.mass_kg, in.dt)) {
     const double k = in.physics->bending_n_per_m, m = s.mass_kg, most_dt = std::sqrt(kFtlBendingLimit * m / k);
     char text[600];
     std::snprintf(text, sizeof text,
@@ -350,7 +350,7 @@ StepStats step(Integrator method, HairState& s, const StepInputs& in, StepScratc
                   "it kinks the hair into tangles (k_b dt^2 / m = %.2f, above %.2f; m = %.3g kg a mass): use a step "
                   "of at most %.3g s (time.substeps up by %.3gx) or a bending of at most %.3g N/m",
                   k, in.dt, k * in.dt * in.dt / m, kFtlBendingLimit, m, most_dt, in.dt / most_dt,
-                  kFtlBendingLimit * m / (in.dt * in.dt));
+                  ftl_bending_limit_n_per_m(m, in.dt));
     throw Error(text);
   }
   switch (method) {

@@ -60,6 +60,8 @@ int explicit_spring_substeps(const HairPhysics& p, double mass_kg, double frame_
 // bending, at 1 up to 1.7x it, at 3 up to 15x. step() refuses it, naming the
 // step and the bending that would do.
 inline constexpr double kFtlBendingLimit = 0.5;
+// The stiffest bending ftl steps at dt for masses of mass_kg: kFtlBendingLimit m / dt^2, N/m.
+inline double ftl_bending_limit_n_per_m(double mass_kg, double dt) { return kFtlBendingLimit * mass_kg / (dt * dt); }
 
 struct StepInputs {
   const HairPhysics* physics = nullptr;

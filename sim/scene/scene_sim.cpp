@@ -82,8 +82,7 @@ SceneSim::SceneSim(const Scene& sc, const Package& package, PoseAt pose) : physi
     settle.in.physics = &damped, settle.in.scalp = &start_scalp, settle.in.dt = 1.0 / 120;
     // The settle is ftl's whatever the scene's integrator: its bending kept within ftl's explicit
     // limit at the settle's step (integrators.h), so only the run itself can be refused for it.
-    damped.bending_n_per_m =
-        std::min(damped.bending_n_per_m, (1 - 1e-9) * kFtlBendingLimit * s_.mass_kg / (settle.in.dt * settle.in.dt));
+    damped.bending_n_per_m = std::min(damped.bending_n_per_m, ftl_bending_limit_n_per_m(s_.mass_kg, settle.in.dt));
     settle.in.threads = scene_threads(sc);
     settle.in.keep_lengths = sc.collision.keep_lengths;
     settle.in.pose0 = settle.in.pose1 = start;

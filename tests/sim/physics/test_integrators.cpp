@@ -281,7 +281,7 @@ TEST(Integrators, FtlStepsBendingUpToItsExplicitLimitAndRefusesPastIt) {
     HairPhysics p;
     StepInputs in;
     in.physics = &p, in.dt = 1.0 / 120;
-    p.bending_n_per_m = bending_ratio * kFtlBendingLimit * s.mass_kg / (in.dt * in.dt);
+    p.bending_n_per_m = bending_ratio * ftl_bending_limit_n_per_m(s.mass_kg, in.dt);
     const auto pose = [](double t) {
       return Eigen::Isometry3d(Eigen::AngleAxisd(40 * M_PI / 180 * std::sin(2 * M_PI * 1.5 * t), Eigen::Vector3d::UnitX()));
     };
