@@ -53,7 +53,7 @@ struct GrowParams {
   RestShape rest_shape = RestShape::sag_free;  // combed hair and grooms: the shape force's rest
   // combed: the first region holding a root's azimuth sets its length and
   // wave; elsewhere length_m and curl_* above.
-  std::vector<HairRegion> regions;
+  std::vector<HairRegion> regions{};
   bool operator==(const GrowParams&) const = default;
 };
 

@@ -127,7 +127,7 @@ struct OutputsSpec {
   std::array<int, 2> render_size_px{480, 480};  // width, height, each 16 .. 8192
   bool hair_files = false;                 // every recorded frame as hair/frame_NNNN.hair (HAIR)
   bool usda = false;                       // every recorded frame as a time sample of hair.usda
-  std::vector<std::string> render_views;   // also render the last frame from these sides: front, back, left, right
+  std::vector<std::string> render_views{};  // also render the last frame from these sides: front, back, left, right
   bool operator==(const OutputsSpec&) const = default;
 };
 
