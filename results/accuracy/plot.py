@@ -40,16 +40,17 @@ for ax, (key, label) in zip(axes, [("max_stretch_pct", "max stretch, % (target <
     for i, sc in enumerate(scenes):
         mine = [r for r in rows if r["scene"] == sc]
         kept = [r for r in mine if r["variant"] == "kept" or r["variant"].startswith("passes_")]
-        held = [r for r in mine if r["variant"].startswith("held_")]
+        passes = lambda rs: ", ".join(r["variant"].split("_")[1] for r in rs if "_" in r["variant"])
         if kept:
             ax.plot([r["ms_per_frame"] for r in kept], [r[key] for r in kept], "o-", color=f"C{i}",
-                    label=f"{sc}: kept, then 4, 16, 64 passes")
-        ax.plot([r["ms_per_frame"] for r in held], [r[key] for r in held], "s--", color=f"C{i}", mfc="none",
-                label=f"{sc}: held (support, 8 sweeps) + 4, 16, 64 passes")
-        swept = [r for r in mine if r["variant"].startswith("sweep_")]
-        if swept:
-            ax.plot([r["ms_per_frame"] for r in swept], [r[key] for r in swept], "^:", color=f"C{i}",
-                    label=f"{sc}: held + a sweep from the roots + 4, 16, 64 passes")
+                    label=f"{sc}: kept, then {passes(kept)} passes")
+        for prefix, style, what in [("held_", "s--", "held (support, 8 sweeps)"),
+                                    ("sweep_", "^:", "held + a sweep from the roots"),
+                                    ("refind_", "D-.", "held + pairs found again every 8 rounds if one may be missed")]:
+            line = [r for r in mine if r["variant"].startswith(prefix)]
+            if line:
+                ax.plot([r["ms_per_frame"] for r in line], [r[key] for r in line], style, color=f"C{i}", mfc="none",
+                        label=f"{sc}: {what} + {passes(line)} passes")
         for r in mine:
             if r["variant"] == "before":
                 ax.scatter(r["ms_per_frame"], r[key], marker="x", color=f"C{i}", s=60, label=f"{sc}: before")
@@ -62,8 +63,7 @@ for ax, (key, label) in zip(axes, [("max_stretch_pct", "max stretch, % (target <
     ax.set_title(label, fontsize=9)
     ax.grid(alpha=0.3)
 axes[0].legend(fontsize=7)
-fig.suptitle("Accuracy against cost: before issue 19 (x), lengths kept, then at most 4, 16 and 64 contact passes, "
-             "without and with hair held on hair (and a sweep from the roots first)")
+fig.suptitle("Accuracy against cost: before issue 19 (x), lengths kept, then at most N contact passes (the legend)")
 fig.tight_layout()
 fig.savefig(os.path.join(dst, "accuracy_vs_cost.png"), dpi=110)
 for r in rows:

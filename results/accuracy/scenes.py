@@ -9,7 +9,9 @@
 Variants: before (keep_lengths false: ftl's scalp response pushed along the normal, as before issue 19),
 kept (keep_lengths true, the default), kept with 4, 16 and 64 contact passes at most, and those
 with hair held on hair (hair_support: 8 sweeps before each substep), and those held with the rounds
-started by a sweep from the roots (contact_sweep; results/accuracy/sweep_run.sh runs them beside the held ones).
+started by a sweep from the roots (contact_sweep), and those held with the pairs found again every
+8 rounds when one may be missed (contact_refind); results/accuracy/sweep_run.sh and refind_run.sh run
+these beside the held ones.
 Writes into build/accuracy/, or the folder given after the checkout's top.
 results/stability/contact.py imports scenes() for its integrators.
 """
@@ -36,22 +38,27 @@ def scenes(top):
     return {"demo": demo, "table1": table1, "violent": violent}
 
 
-# name: (keep_lengths, contact_passes, hair_support sweeps); SWEPT's also with contact_sweep
+# name: (keep_lengths, contact_passes, hair_support sweeps); SWEPT's also with contact_sweep, REFOUND's
+# with contact_refind REFIND_EVERY
 VARIANTS = {"before": (False, 0, 0), "kept": (True, 0, 0), "passes_4": (True, 4, 0), "passes_16": (True, 16, 0),
             "passes_64": (True, 64, 0), "held_4": (True, 4, 8), "held_16": (True, 16, 8), "held_64": (True, 64, 8)}
 SWEPT = {"sweep_4": (True, 4, 8), "sweep_16": (True, 16, 8), "sweep_64": (True, 64, 8)}
+REFOUND = {"refind_16": (True, 16, 8), "refind_64": (True, 64, 8)}
+REFIND_EVERY = 8
 
 if __name__ == "__main__":
     top = sys.argv[1] if len(sys.argv) > 1 else "."
     out = sys.argv[2] if len(sys.argv) > 2 else os.path.join(top, "build", "accuracy")
     os.makedirs(out, exist_ok=True)
     for name, scene in scenes(top).items():
-        for v, (keep, passes, support) in dict(VARIANTS, **SWEPT).items():
+        for v, (keep, passes, support) in dict(VARIANTS, **SWEPT, **REFOUND).items():
             s = json.loads(json.dumps(scene))
             s["collision"]["keep_lengths"], s["collision"]["contact_passes"] = keep, passes
             s["collision"]["hair_support"] = support
             if v in SWEPT:
                 s["collision"]["contact_sweep"] = True
+            if v in REFOUND:
+                s["collision"]["contact_refind"] = REFIND_EVERY
             s.setdefault("outputs", {})["render_frames"] = []
             json.dump(s, open(os.path.join(out, f"{name}_{v}.json"), "w"), indent=1)
             if v in VARIANTS:  # run.sh's list (sweep_run.sh names its own)

@@ -1,26 +1,15 @@
 #!/usr/bin/env bash
 # The sweep from the roots (collision.contact_sweep, sim/physics/contact_passes.h)
 # beside the held rounds it starts: each scene's before, held_N and sweep_N
-# (N 4, 16, 64; results/accuracy/scenes.py), run in turn for three rounds, so
-# every variant meets the same machine; then sweep/summary.csv, summary.json
-# and accuracy_vs_cost.png (plot.py). Runs from the checkout's top folder.
+# (N 4, 16, 64; results/accuracy/scenes.py), run in turn for three rounds
+# (beside_held.sh); then sweep/summary.csv, summary.json, accuracy_vs_cost.png
+# and the violent shake's frame 15. Runs from the checkout's top folder.
 #   results/accuracy/sweep_run.sh
 source "$(dirname "$0")/../run_common.sh"
 source results/accuracy/packages.sh
+source results/accuracy/beside_held.sh
+beside_held sweep results/accuracy/sweep 4 16 64
 out=build/accuracy_sweep
-mkdir -p "$out" results/accuracy/sweep
-/usr/bin/python3 results/accuracy/scenes.py . "$out" > /dev/null
-for scene in demo table1 violent; do
-  echo "${scene}_before"
-  for n in 4 16 64; do echo "${scene}_held_$n"; echo "${scene}_sweep_$n"; done
-done > "$out/variants.txt"
-for round in 1 2 3; do
-  while read -r v; do
-    echo "round $round: $v" >&2
-    "$bin/hairsim" run --scene "$out/$v.json" --out "$out/$v.$round" 2> "$out/$v.$round.log"
-  done < "$out/variants.txt"
-done
-/usr/bin/python3 results/accuracy/plot.py "$out" results/accuracy/sweep results/accuracy/sweep_run.sh
 # The violent shake's hair at frame 15 (0.5 s): lengths kept, held + 16 rounds, and the sweep first.
 for v in kept held_16 sweep_16; do
   /usr/bin/python3 - "$out/violent_$v.json" "$out/violent_${v}_frame15.json" <<'PY'

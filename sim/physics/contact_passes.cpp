@@ -32,12 +32,29 @@ void restore_lengths(HairState& s, const ScalpContact* scalp, const ScalpContact
   }
 }
 
-// The watched pairs (within kPairReach x the tolerance) and how many are under the tolerance.
-int watch(HairState& s, BroadPhase method, double tolerance_m, int threads, std::vector<ClosePair>& pairs) {
+// The watched pairs (within kPairReach x the tolerance), the positions they were found at, and how
+// many are under the tolerance.
+int watch(HairState& s, BroadPhase method, double tolerance_m, int threads, std::vector<ClosePair>& pairs,
+          std::vector<Eigen::Vector3d>& found_at) {
   pairs = find_close_pairs(s, method, kPairReach * tolerance_m, threads);
+  found_at = s.x;
   int under = 0;
   for (const ClosePair& p : pairs) under += (s.x[size_t(p.j)] - s.x[size_t(p.i)]).norm() <= tolerance_m;
   return under;
+}
+
+// Whether a pair off the watched list (found at found_at) may be under the tolerance: such a pair was
+// farther than kPairReach x the tolerance apart then, so its masses have moved more than
+// (kPairReach - 1) x the tolerance between them; no two have while the two largest moves sum to no
+// more (contact_passes.h, refind_every).
+bool may_have_missed(const HairState& s, const std::vector<Eigen::Vector3d>& found_at, double tolerance_m) {
+  double largest = 0, next = 0;
+  for (size_t i = 0; i < s.x.size(); ++i) {
+    const double d = (s.x[i] - found_at[i]).norm();
+    if (d > largest) next = largest, largest = d;
+    else if (d > next) next = d;
+  }
+  return largest + next >= (kPairReach - 1) * tolerance_m;
 }
 
 // The sweep of contact_and_length_passes' sweep_first (contact_passes.h).
@@ -108,29 +125,32 @@ void restore_lengths_outside(HairState& s, const StepInputs& in) {
 }
 
 PassesStats contact_and_length_passes(HairState& s, const StepInputs& in, BroadPhase method, double tolerance_m,
-                                      int passes, bool sweep_first) {
+                                      const ContactRounds& rounds) {
   PassesStats st;
   std::vector<ClosePair> pairs;
-  st.pairs_found = watch(s, method, tolerance_m, in.threads, pairs);
+  std::vector<Eigen::Vector3d> found_at;
+  st.pairs_found = watch(s, method, tolerance_m, in.threads, pairs, found_at);
   if (st.pairs_found == 0) return st;
-  if (sweep_first) {
+  if (rounds.sweep_first) {
     sweep_from_roots(s, in, pairs, tolerance_m);
     ++st.looks;
-    if (watch(s, method, tolerance_m, in.threads, pairs) == 0) return st;
+    if (watch(s, method, tolerance_m, in.threads, pairs, found_at) == 0) return st;
   }
-  const int most_looks = st.looks + kLooksAgain;
+  int looks_again = 0;
   const ScalpContact::StepPoses end_poses(in.pose1, in.pose1);
   const StepInputs no_scalp;  // the pushes skip the scalp: the lengths after them keep it
   const size_t n = size_t(s.masses_per_strand);
   std::vector<int> moved, touched;
   std::vector<size_t> first(size_t(s.strands()), SIZE_MAX);  // per strand: the first mass a round's pushes moved
-  while (st.rounds < passes) {
+  while (st.rounds < rounds.passes) {
     push_apart(s, pairs, tolerance_m, no_scalp, false, &moved, (1 + kPairMargin) * tolerance_m,
                PushAlong::across_strands);
     if (moved.empty()) {
-      // The watched pairs are apart: look again, for pairs the rounds brought together.
-      if (st.looks == most_looks || watch(s, method, tolerance_m, in.threads, pairs) == 0) break;
-      ++st.looks;
+      // The watched pairs are apart: look again, for pairs the rounds brought together, if there can be any.
+      if (looks_again == kLooksAgain || !may_have_missed(s, found_at, tolerance_m) ||
+          watch(s, method, tolerance_m, in.threads, pairs, found_at) == 0)
+        break;
+      ++looks_again, ++st.looks;
       continue;
     }
     ++st.rounds;
@@ -148,6 +168,11 @@ PassesStats contact_and_length_passes(HairState& s, const StepInputs& in, BroadP
         first[k] = SIZE_MAX;
       }
     });
+    if (rounds.refind_every > 0 && st.rounds % rounds.refind_every == 0 && st.rounds < rounds.passes &&
+        may_have_missed(s, found_at, tolerance_m)) {
+      watch(s, method, tolerance_m, in.threads, pairs, found_at);
+      ++st.looks, ++st.refinds;
+    }
   }
   return st;
 }

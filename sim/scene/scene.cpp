@@ -339,6 +339,12 @@ const Key<Scene> kCollisionKeys[] = {
         "with contact_passes: before the rounds, one sweep of follow-the-leader from the roots, mass index by "
         "mass index, parts each mass from its watched neighbours nearer their roots at rest length from its parent "
         "(sim/physics/contact_passes.h)"),
+    key<&Scene::collision, &CollisionSpec::contact_refind>(
+        "contact_refind", "", closed(0, 200),
+        "with contact_passes: after every this many rounds, the hair pairs are found again when the masses have "
+        "moved far enough since they were found that a pair not watched may be under the tolerance (the two "
+        "largest moves sum past half the tolerance), as the rounds can carry masses more than a centimetre "
+        "(sim/physics/contact_passes.h); 0: only when no watched pair is left under the tolerance"),
     key<&Scene::collision, &CollisionSpec::hair_support>(
         "hair_support", "", closed(0, 200),
         "before each substep, this many Gauss-Seidel sweeps over the close hair pairs hold hair lying on hair "

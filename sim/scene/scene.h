@@ -106,6 +106,7 @@ struct CollisionSpec {
   bool keep_lengths = true;         // ftl's scalp response at rest length (StepInputs::keep_lengths)
   int contact_passes = 0;           // 0 .. 200 rounds of contacts and lengths after each substep
   bool contact_sweep = false;       // the rounds start with a sweep from the roots (contact_passes.h)
+  int contact_refind = 0;           // 0 .. 200: after every this many rounds the pairs found again if one may be missed
   int hair_support = 0;             // 0 .. 200 sweeps holding hair on hair before each substep
   bool hair_continuous = false;     // no strand passes through another in a substep (hair_crossings.h)
   bool operator==(const CollisionSpec&) const = default;

@@ -25,6 +25,11 @@ std::optional<BroadPhase> broad_phase(HairCollision h) {
   return std::nullopt;
 }
 
+// The scene's contact rounds, the same for the settle and the run.
+ContactRounds contact_rounds(const CollisionSpec& c) {
+  return {c.contact_passes, c.contact_sweep, c.contact_refind};
+}
+
 // The groom bound to the package: in its head's frame and unit (or the scene's unit).
 std::unique_ptr<BoundGroom> bind_scene_groom(const Scene& sc, const Package& package) {
   if (sc.representation != Representation::strands)
@@ -95,8 +100,7 @@ SceneSim::SceneSim(const Scene& sc, const Package& package, PoseAt pose) : physi
     if (sc.collision.contact_passes > 0) {
       settle.hair = broad_phase(sc.collision.hair);
       settle.hair_tolerance_m = sc.collision.hair_tolerance_m;
-      settle.contact_passes = sc.collision.contact_passes;
-      settle.contact_sweep = sc.collision.contact_sweep;
+      settle.contact = contact_rounds(sc.collision);
       settle.hair_support = sc.collision.hair_support;
     }
     Stepper(settle, [start](double) { return start; }).frame(s_);
@@ -115,8 +119,7 @@ SceneSim::SceneSim(const Scene& sc, const Package& package, PoseAt pose) : physi
   run.hair = broad_phase(sc.collision.hair);
   run.hair_tolerance_m = sc.collision.hair_tolerance_m;
   run.in.keep_lengths = sc.collision.keep_lengths;
-  run.contact_passes = sc.collision.contact_passes;
-  run.contact_sweep = sc.collision.contact_sweep;
+  run.contact = contact_rounds(sc.collision);
   run.hair_support = sc.collision.hair_support;
   run.hair_continuous = sc.collision.hair_continuous;
   stepper_ = std::make_unique<Stepper>(run, std::move(pose));

@@ -1,7 +1,6 @@
 #include "sim/scene/stepper.h"
 
 #include "core/stopwatch.h"
-#include "sim/physics/contact_passes.h"
 #include "sim/physics/hair_crossings.h"
 #include "sim/physics/hair_support.h"
 
@@ -21,7 +20,7 @@ FrameStats Stepper::substep(HairState& s) {
   in.pose1 = pose_(double(steps_ + 1) * in.dt);
   FrameStats out;
   // With contact passes the step's own pairs are resolved after it, and the response before it is not run.
-  const bool passes = setup_.contact_passes > 0 && setup_.hair;
+  const bool passes = setup_.contact.passes > 0 && setup_.hair;
   if (setup_.hair_continuous) start_ = s.x;
   if (!setup_.hair_once_per_frame && !passes) out.hair_pairs = hair_contacts(s);
   if (setup_.hair_support > 0 && setup_.hair) {
@@ -32,9 +31,7 @@ FrameStats Stepper::substep(HairState& s) {
   out.scalp_contacts = step(setup_.integrator, s, in, scratch_).scalp_contacts;
   if (passes) {
     last_pairs_ = out.hair_pairs =
-        contact_and_length_passes(s, in, *setup_.hair, setup_.hair_tolerance_m, setup_.contact_passes,
-                                  setup_.contact_sweep)
-            .pairs_found;
+        contact_and_length_passes(s, in, *setup_.hair, setup_.hair_tolerance_m, setup_.contact).pairs_found;
   }
   if (setup_.hair_continuous) {
     const CrossingStats c = prevent_crossings(s, start_, in.pose1 * in.pose0.inverse(), in.dt);

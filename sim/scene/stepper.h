@@ -15,6 +15,7 @@
 #include <functional>
 #include <optional>
 
+#include "sim/physics/contact_passes.h"
 #include "sim/physics/hair_contact.h"
 #include "sim/physics/integrators.h"
 #include "sim/scene/thread_choice.h"
@@ -31,8 +32,7 @@ struct StepperSetup {
   std::optional<BroadPhase> hair;  // hair-hair contact, none when empty
   double hair_tolerance_m = 0.002;
   bool hair_once_per_frame = false;  // the paper's Table 1 timing: hair-hair once a frame, before its substeps
-  int contact_passes = 0;  // after each substep: up to this many rounds of hair contacts and lengths (contact_passes.h)
-  bool contact_sweep = false;  // the rounds start with a sweep from the roots (contact_passes.h)
+  ContactRounds contact;   // after each substep: rounds of hair contacts and lengths (contact_passes.h); passes 0: none
   int hair_support = 0;    // before each substep: sweeps holding hair on hair against its gravity (hair_support.h)
   bool hair_continuous = false;  // last in each substep: no strand passes through another (hair_crossings.h)
 };

@@ -186,11 +186,11 @@ TEST(HairContact, ContactPassesSeparateLayeredStrandsAndKeepTheirLengths) {
   in.physics = &p;
   const auto under = [](HairState& t) { return find_close_pairs(t, BroadPhase::exhaustive, 0.002 * (1 - 1e-3), 1).size(); };
   HairState one = s;
-  const PassesStats first = contact_and_length_passes(one, in, BroadPhase::uniform_grid, 0.002, 1);
+  const PassesStats first = contact_and_length_passes(one, in, BroadPhase::uniform_grid, 0.002, {.passes = 1});
   EXPECT_EQ(size_t(first.pairs_found), find_close_pairs(s, BroadPhase::exhaustive, 0.002, 1).size());
   EXPECT_GE(first.pairs_found, 16);  // masses 4 to 19 of each strand
   EXPECT_GT(under(one), 0u) << "one round should not be enough here, or the test shows nothing";
-  const PassesStats all = contact_and_length_passes(s, in, BroadPhase::uniform_grid, 0.002, 40);
+  const PassesStats all = contact_and_length_passes(s, in, BroadPhase::uniform_grid, 0.002, {.passes = 40});
   EXPECT_EQ(under(s), 0u);
   EXPECT_LT(all.rounds, 40);  // stopped when none was left
   for (size_t i = 1; i < s.x.size(); ++i)
@@ -199,34 +199,41 @@ TEST(HairContact, ContactPassesSeparateLayeredStrandsAndKeepTheirLengths) {
     }
 }
 
+namespace {
+
+// A row of `count` strands of 30 masses, roots 2.5 mm apart, fanned through each other by `spread`
+// (their tips' lean grows by it from strand to strand), still.
+HairState fanned_strands(int count, double spread) {
+  HairState s;
+  s.masses_per_strand = 30, s.rest_length_m = 0.003, s.mass_kg = 1e-5;
+  for (int k = 0; k < count; ++k) {
+    const double a = spread * (k - 0.5 * (count - 1));
+    const Eigen::Vector3d root(0.0025 * k, 0, 0.0004 * (k % 3)), dir = Eigen::Vector3d(-a, -1, 0.3 * a).normalized();
+    s.root_head.push_back(root), s.normal_head.push_back(Eigen::Vector3d::UnitY());
+    for (int m = 0; m < 30; ++m) s.x.push_back(root + m * 0.003 * dir);
+  }
+  s.v.assign(s.x.size(), Eigen::Vector3d::Zero());
+  return s;
+}
+
+}  // namespace
+
 // The sweep from the roots before the rounds (contact_passes.h, sweep_first), on the layered
 // strands above and on rows of 12 and 160 strands fanned through each other: where one round leaves
 // pairs under the tolerance, the sweep and one round leave fewer, every segment at rest length, and
 // the answer is the same bit for bit on one thread and on two (160 strands run in pieces).
 TEST(HairContact, SweepFromTheRootsPartsPairsAtRestLengthOnAnyThreadCount) {
-  const auto strands = [](int count, double spread) {
-    HairState s;
-    s.masses_per_strand = 30, s.rest_length_m = 0.003, s.mass_kg = 1e-5;
-    for (int k = 0; k < count; ++k) {
-      const double a = spread * (k - 0.5 * (count - 1));
-      const Eigen::Vector3d root(0.0025 * k, 0, 0.0004 * (k % 3)), dir = Eigen::Vector3d(-a, -1, 0.3 * a).normalized();
-      s.root_head.push_back(root), s.normal_head.push_back(Eigen::Vector3d::UnitY());
-      for (int m = 0; m < 30; ++m) s.x.push_back(root + m * 0.003 * dir);
-    }
-    s.v.assign(s.x.size(), Eigen::Vector3d::Zero());
-    return s;
-  };
   HairPhysics p;
   StepInputs in;
   in.physics = &p;
   const auto under = [](HairState& t) { return find_close_pairs(t, BroadPhase::exhaustive, 0.002 * (1 - 1e-3), 1).size(); };
   for (const auto& [count, spread] : {std::pair{12, 0.05}, {12, 0.2}, {160, 0.01}}) {
-    const HairState start = strands(count, spread);
+    const HairState start = fanned_strands(count, spread);
     HairState round = start, swept = start, swept_2 = start;
-    contact_and_length_passes(round, in, BroadPhase::uniform_grid, 0.002, 1);
-    const PassesStats st = contact_and_length_passes(swept, in, BroadPhase::uniform_grid, 0.002, 1, true);
+    contact_and_length_passes(round, in, BroadPhase::uniform_grid, 0.002, {.passes = 1});
+    const PassesStats st = contact_and_length_passes(swept, in, BroadPhase::uniform_grid, 0.002, {.passes = 1, .sweep_first = true});
     in.threads = 2;
-    contact_and_length_passes(swept_2, in, BroadPhase::uniform_grid, 0.002, 1, true);
+    contact_and_length_passes(swept_2, in, BroadPhase::uniform_grid, 0.002, {.passes = 1, .sweep_first = true});
     in.threads = 1;
     HairState before = start;
     EXPECT_EQ(size_t(st.pairs_found), find_close_pairs(before, BroadPhase::exhaustive, 0.002, 1).size()) << spread;
@@ -240,6 +247,59 @@ TEST(HairContact, SweepFromTheRootsPartsPairsAtRestLengthOnAnyThreadCount) {
     std::printf("spread %.2f: found %d, one round leaves %zu, the sweep and one round %zu\n", spread, st.pairs_found,
                 under(round), under(swept));
   }
+}
+
+// The pairs found again during the rounds (contact_passes.h, refind_every), on rows of 40 strands
+// fanned through each other: the rounds carry masses farther than the watched list's reach, so
+// pairs nobody watched end under the tolerance; with the pairs found again every 8 rounds, 32
+// rounds leave about half as many (under 60 % here; at 8 rounds or fewer it can be more: the new pairs
+// need rounds too). Rounds that stop before their cap leave none anywhere (a fresh search), at
+// rest length. The pairs are found again only while one may be missed: never for two strands that
+// barely touch, whose pushes move masses far less than half the tolerance.
+TEST(HairContact, PairsFoundAgainWhenTheRoundsMayHaveCarriedMassesIntoUnwatchedOnes) {
+  HairPhysics p;
+  StepInputs in;
+  in.physics = &p;
+  const auto under = [](HairState& t) { return find_close_pairs(t, BroadPhase::exhaustive, 0.002 * (1 - 1e-3), 1).size(); };
+  const auto at_rest_length = [](const HairState& t) {
+    for (size_t i = 1; i < t.x.size(); ++i)
+      if (!t.is_root(i)) {
+        EXPECT_NEAR((t.x[i] - t.x[i - 1]).norm(), 0.003, 1e-12) << i;
+      }
+  };
+  for (const double spread : {0.05, 0.2}) {
+    HairState watched = fanned_strands(40, spread), refound = watched;
+    const PassesStats a = contact_and_length_passes(watched, in, BroadPhase::uniform_grid, 0.002, {.passes = 32});
+    const PassesStats b =
+        contact_and_length_passes(refound, in, BroadPhase::uniform_grid, 0.002, {.passes = 32, .refind_every = 8});
+    EXPECT_EQ(a.rounds, 32) << spread << ": the rounds should not converge, or the test shows nothing";
+    EXPECT_EQ(a.refinds, 0) << spread;
+    EXPECT_GT(b.refinds, 0) << spread;
+    EXPECT_LT(double(under(refound)), 0.6 * double(under(watched))) << spread;
+    at_rest_length(refound);
+    std::printf("spread %.2f: 32 rounds leave %zu, with the pairs found again every 8 rounds (%d times) %zu\n", spread,
+                under(watched), b.refinds, under(refound));
+    HairState all = fanned_strands(40, spread);
+    const PassesStats c =
+        contact_and_length_passes(all, in, BroadPhase::uniform_grid, 0.002, {.passes = 200, .refind_every = 1});
+    EXPECT_LT(c.rounds, 200) << spread;
+    EXPECT_EQ(under(all), 0u) << spread;
+    at_rest_length(all);
+  }
+  HairState two;
+  two.masses_per_strand = 10, two.rest_length_m = 0.003, two.mass_kg = 1e-5;
+  for (int k = 0; k < 2; ++k) {  // roots 2.1 mm apart, tips 1.9 mm
+    const Eigen::Vector3d root(0.0021 * k, 0, 0), dir = Eigen::Vector3d(-0.0002 * k / 0.027, -1, 0).normalized();
+    two.root_head.push_back(root), two.normal_head.push_back(Eigen::Vector3d::UnitY());
+    for (int m = 0; m < 10; ++m) two.x.push_back(root + m * 0.003 * dir);
+  }
+  two.v.assign(two.x.size(), Eigen::Vector3d::Zero());
+  const PassesStats d =
+      contact_and_length_passes(two, in, BroadPhase::uniform_grid, 0.002, {.passes = 8, .refind_every = 1});
+  EXPECT_GT(d.pairs_found, 0);
+  EXPECT_GT(d.rounds, 0);
+  EXPECT_EQ(d.refinds, 0);
+  EXPECT_EQ(under(two), 0u);
 }
 
 // Hair resting on hair (sim/physics/hair_support.h): three strands' masses stacked 2 mm apart above

@@ -1,0 +1,22 @@
+# Sourced by results/accuracy/sweep_run.sh and refind_run.sh (after run_common.sh and
+# packages.sh): beside_held KIND OUT N... runs each scene's before, held_N and KIND_N
+# (results/accuracy/scenes.py) in turn for three rounds, so every variant meets the same
+# machine, in build/accuracy_KIND$runs_suffix; then OUT/summary.csv, summary.json and
+# accuracy_vs_cost.png (plot.py), recorded as made by $made_by (default: KIND_run.sh).
+beside_held() {
+  local kind=$1 dst=$2 runs=build/accuracy_$1${runs_suffix:-}
+  shift 2
+  mkdir -p "$runs" "$dst"
+  /usr/bin/python3 results/accuracy/scenes.py . "$runs" > /dev/null
+  for scene in demo table1 violent; do
+    echo "${scene}_before"
+    for n in "$@"; do echo "${scene}_held_$n"; echo "${scene}_${kind}_$n"; done
+  done > "$runs/variants.txt"
+  for round in 1 2 3; do
+    while read -r v; do
+      echo "round $round: $v" >&2
+      "$bin/hairsim" run --scene "$runs/$v.json" --out "$runs/$v.$round" 2> "$runs/$v.$round.log"
+    done < "$runs/variants.txt"
+  done
+  /usr/bin/python3 results/accuracy/plot.py "$runs" "$dst" "${made_by:-results/accuracy/${kind}_run.sh}"
+}
