@@ -37,9 +37,9 @@
 // never undone by a restoration from nearer the root, as a round's can be;
 // then the pairs are found again and the rounds go on from there.
 //
-// The rounds move masses far: on the violent shake half of them more than a
-// millimetre, some 18 mm, so pairs that were farther than the reach apart
-// when the list was found come under the tolerance unwatched (after 64
+// The rounds move masses far: on the violent shake about half of them more
+// than a millimetre, some 18 mm, so pairs that were farther than the reach
+// apart when the list was found come under the tolerance unwatched (after 64
 // rounds the list held about 180 pairs under the tolerance, a fresh search
 // 17 500; on the demo's scene the pairs left are all unwatched ones). With
 // `refind_every` N > 0, after every N-th round the pairs are found again when
