@@ -6,6 +6,7 @@ import csv, json, os, statistics, sys
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
+from scenes import REFIND_EVERY
 
 src, dst = sys.argv[1], sys.argv[2]
 variants = [l.strip() for l in open(os.path.join(src, "variants.txt")) if l.strip()]
@@ -46,7 +47,7 @@ for ax, (key, label) in zip(axes, [("max_stretch_pct", "max stretch, % (target <
                     label=f"{sc}: kept, then {passes(kept)} passes")
         for prefix, style, what in [("held_", "s--", "held (support, 8 sweeps)"),
                                     ("sweep_", "^:", "held + a sweep from the roots"),
-                                    ("refind_", "D-.", "held + pairs found again every 8 rounds if one may be missed")]:
+                                    ("refind_", "D-.", f"held + pairs found again every {REFIND_EVERY} rounds if one may be missed")]:
             line = [r for r in mine if r["variant"].startswith(prefix)]
             if line:
                 ax.plot([r["ms_per_frame"] for r in line], [r[key] for r in line], style, color=f"C{i}", mfc="none",
