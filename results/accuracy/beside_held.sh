@@ -1,10 +1,12 @@
 # Sourced by results/accuracy/sweep_run.sh and refind_run.sh (after run_common.sh and
 # packages.sh): beside_held KIND OUT N... runs each scene's before, held_N and KIND_N
 # (results/accuracy/scenes.py) in turn for three rounds, so every variant meets the same
-# machine, in build/accuracy_KIND$runs_suffix; then OUT/summary.csv, summary.json and
-# accuracy_vs_cost.png (plot.py), recorded as made by $made_by (default: KIND_run.sh).
+# machine, in build/accuracy_OUT (results/accuracy/OUT's folders joined by _); then
+# OUT/summary.csv, summary.json and accuracy_vs_cost.png (plot.py), recorded as made by
+# $made_by (default: KIND_run.sh).
 beside_held() {
-  local kind=$1 dst=$2 runs=build/accuracy_$1${runs_suffix:-}
+  local kind=$1 dst=$2 name=${2#results/accuracy/}
+  local runs=build/accuracy_${name//\//_}
   shift 2
   mkdir -p "$runs" "$dst"
   /usr/bin/python3 results/accuracy/scenes.py . "$runs" > /dev/null

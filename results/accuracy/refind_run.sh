@@ -12,7 +12,7 @@ source results/accuracy/packages.sh
 source results/accuracy/beside_held.sh
 dst=results/accuracy/refind
 if [ "${1:-}" = --busy-core ]; then
-  dst=$dst/busy_core made_by="results/accuracy/refind_run.sh --busy-core" runs_suffix=_busy_core
+  dst=$dst/busy_core made_by="results/accuracy/refind_run.sh --busy-core"
   (while :; do :; done) &
   busy=$!
   trap 'kill $busy' EXIT

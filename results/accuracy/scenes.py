@@ -42,8 +42,8 @@ def scenes(top):
 # with contact_refind REFIND_EVERY
 VARIANTS = {"before": (False, 0, 0), "kept": (True, 0, 0), "passes_4": (True, 4, 0), "passes_16": (True, 16, 0),
             "passes_64": (True, 64, 0), "held_4": (True, 4, 8), "held_16": (True, 16, 8), "held_64": (True, 64, 8)}
-SWEPT = {"sweep_4": (True, 4, 8), "sweep_16": (True, 16, 8), "sweep_64": (True, 64, 8)}
-REFOUND = {"refind_16": (True, 16, 8), "refind_64": (True, 64, 8)}
+SWEPT = {f"sweep_{n}": VARIANTS[f"held_{n}"] for n in (4, 16, 64)}
+REFOUND = {f"refind_{n}": VARIANTS[f"held_{n}"] for n in (16, 64)}
 REFIND_EVERY = 8
 
 if __name__ == "__main__":

@@ -32,12 +32,12 @@ void restore_lengths(HairState& s, const ScalpContact* scalp, const ScalpContact
   }
 }
 
-// The watched pairs (within kPairReach x the tolerance), the positions they were found at, and how
-// many are under the tolerance.
+// The watched pairs (within kPairReach x the tolerance) and how many are under the tolerance; the
+// positions they were found at into found_at when given (refind_every only).
 int watch(HairState& s, BroadPhase method, double tolerance_m, int threads, std::vector<ClosePair>& pairs,
-          std::vector<Eigen::Vector3d>& found_at) {
+          std::vector<Eigen::Vector3d>* found_at) {
   pairs = find_close_pairs(s, method, kPairReach * tolerance_m, threads);
-  found_at = s.x;
+  if (found_at) *found_at = s.x;
   int under = 0;
   for (const ClosePair& p : pairs) under += (s.x[size_t(p.j)] - s.x[size_t(p.i)]).norm() <= tolerance_m;
   return under;
@@ -128,13 +128,14 @@ PassesStats contact_and_length_passes(HairState& s, const StepInputs& in, BroadP
                                       const ContactRounds& rounds) {
   PassesStats st;
   std::vector<ClosePair> pairs;
-  std::vector<Eigen::Vector3d> found_at;
-  st.pairs_found = watch(s, method, tolerance_m, in.threads, pairs, found_at);
+  std::vector<Eigen::Vector3d> found_at;  // refind_every only: every position, copied at each search
+  std::vector<Eigen::Vector3d>* const keep = rounds.refind_every > 0 ? &found_at : nullptr;
+  st.pairs_found = watch(s, method, tolerance_m, in.threads, pairs, keep);
   if (st.pairs_found == 0) return st;
   if (rounds.sweep_first) {
     sweep_from_roots(s, in, pairs, tolerance_m);
     ++st.looks;
-    if (watch(s, method, tolerance_m, in.threads, pairs, found_at) == 0) return st;
+    if (watch(s, method, tolerance_m, in.threads, pairs, keep) == 0) return st;
   }
   int looks_again = 0;
   const ScalpContact::StepPoses end_poses(in.pose1, in.pose1);
@@ -146,10 +147,8 @@ PassesStats contact_and_length_passes(HairState& s, const StepInputs& in, BroadP
     push_apart(s, pairs, tolerance_m, no_scalp, false, &moved, (1 + kPairMargin) * tolerance_m,
                PushAlong::across_strands);
     if (moved.empty()) {
-      // The watched pairs are apart: look again, for pairs the rounds brought together, if there can be any.
-      if (looks_again == kLooksAgain || !may_have_missed(s, found_at, tolerance_m) ||
-          watch(s, method, tolerance_m, in.threads, pairs, found_at) == 0)
-        break;
+      // The watched pairs are apart: look again, for pairs the rounds brought together.
+      if (looks_again == kLooksAgain || watch(s, method, tolerance_m, in.threads, pairs, keep) == 0) break;
       ++looks_again, ++st.looks;
       continue;
     }
@@ -170,7 +169,7 @@ PassesStats contact_and_length_passes(HairState& s, const StepInputs& in, BroadP
     });
     if (rounds.refind_every > 0 && st.rounds % rounds.refind_every == 0 && st.rounds < rounds.passes &&
         may_have_missed(s, found_at, tolerance_m)) {
-      watch(s, method, tolerance_m, in.threads, pairs, found_at);
+      watch(s, method, tolerance_m, in.threads, pairs, keep);
       ++st.looks, ++st.refinds;
     }
   }

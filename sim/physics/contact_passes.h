@@ -15,9 +15,7 @@
 //      head at its end pose).
 // When no watched pair is under the tolerance the pairs are found again (the
 // rounds bring new ones together), at most kLooksAgain times, and the rounds
-// stop when none is (none can be, and the rounds stop without looking,
-// while the masses have not moved far enough since the pairs were found:
-// see `refind_every`). The last word is the lengths' and the scalp's, so a
+// stop when none is. The last word is the lengths' and the scalp's, so a
 // strand ends at rest length and outside the surface (but where
 // keep_outside_at_length gives up length); the margin keeps a pair the
 // lengths move back a little above the tolerance. Positions only: velocities
