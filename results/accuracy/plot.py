@@ -20,7 +20,9 @@ for v in variants:
     rows.append({"scene": scene, "variant": variant, "rounds": len(ms), "ms_per_frame": statistics.median(ms),
                  "max_stretch_pct": 100 * a["max_stretch"], "p99_stretch_pct": 100 * a["max_p99_stretch"],
                  "max_beneath": a["max_beneath_surface"], "frames_with_beneath": a["frames_with_masses_beneath"],
-                 "under_tolerance_pct": 100 * a["under_tolerance_share"], "close_pairs_found": a["close_pairs_found"],
+                 "under_tolerance_pct": 100 * a["under_tolerance_share"],
+                 "under_tolerance_without_root_pairs_pct": 100 * a["under_tolerance_share_without_root_pairs"],
+                 "root_pairs": a["root_pairs_under_tolerance"], "close_pairs_found": a["close_pairs_found"],
                  "energy_max_drift_j": a["energy_max_drift_j"], "frames": first["frames_simulated"],
                  "strands": first["strands"], "masses": first["masses_per_strand"]})
 for r in rows:
@@ -70,4 +72,4 @@ fig.savefig(os.path.join(dst, "accuracy_vs_cost.png"), dpi=110)
 for r in rows:
     print(f"{r['scene']:8s} {r['variant']:10s} {r['ms_per_frame']:8.2f} ms ({r['cost_vs_before']:.2f}x)  stretch "
           f"{r['max_stretch_pct']:6.2f} % p99 {r['p99_stretch_pct']:5.2f} %  beneath {r['max_beneath']:4d}  under "
-          f"{r['under_tolerance_pct']:6.2f} %")
+          f"{r['under_tolerance_pct']:6.2f} % ({r['under_tolerance_without_root_pairs_pct']:6.2f} % without root pairs)")

@@ -214,6 +214,11 @@ void run(const RunOptions& o) {
   const double render_s = renderer ? renderer->seconds() : 0.0;
   const RunAccuracy& a = r.accuracy;
   const double under_share = a.close_pairs_found ? double(a.pairs_under_tolerance) / double(a.close_pairs_found) : 0.0;
+  // The share that a response could have parted: the root pairs taken out of both sums, a frame's each.
+  const long long root_pairs_in_all = (long long)a.root_pairs.under_tolerance * r.frames;
+  const long long movable_found = a.close_pairs_found - root_pairs_in_all;
+  const double movable_share =
+      movable_found > 0 ? double(a.pairs_under_tolerance - root_pairs_in_all) / double(movable_found) : 0.0;
   json index = {
       {"format", "frames.bin: float32 x y z per mass, masses in strand order, frames in this order"},
       {"strands", r.strands}, {"masses_per_strand", r.masses_per_strand}, {"frame_s", scene.time.frame_s},
@@ -224,12 +229,16 @@ void run(const RunOptions& o) {
                   " of them by index (strand * masses_per_strand + mass), and those newly beneath by their straight "
                   "path from the last frame (head frame): around the surface's border (even crossings), through it after "
                   "a parent beneath it, or through it on their own (odd); mass pairs of different strands under the hair tolerance "
-                  "after the step, against the close pairs found during the substeps; energy drift from frame 0"},
+                  "after the step, against the close pairs found by each simulated frame's last substep (frame 0's not counted), "
+                  "and that share without the pairs of two roots under the tolerance (roots move only with the head: "
+                  "those pairs are in every frame's counts, and no response parts them); energy drift from frame 0"},
         {"max_stretch", a.max_stretch}, {"max_p99_stretch", a.p99_stretch}, {"max_beneath_surface", a.max_beneath},
         {"frames_with_masses_beneath", a.frames_with_beneath}, {"entered_around_border", a.entered_around},
         {"entered_after_parent", a.entered_after_parent}, {"entered_through_surface", a.entered_through},
         {"pairs_under_tolerance", a.pairs_under_tolerance},
         {"close_pairs_found", a.close_pairs_found}, {"under_tolerance_share", under_share},
+        {"root_pairs_under_tolerance", a.root_pairs.under_tolerance},
+        {"under_tolerance_share_without_root_pairs", movable_share},
         {"hair_crossings", a.hair_crossings}, {"strands_stopped", a.strands_stopped},
         {"hair_crossings_left", a.hair_crossings_left},
         {"energy_start_j", a.energy_start_j}, {"energy_end_j", a.energy_end_j},
@@ -251,11 +260,18 @@ void run(const RunOptions& o) {
                renders.size(), o.out.c_str());
   std::fprintf(stderr, "hairsim run: accuracy: max stretch %.2f %% (p99 %.2f %%), at most %d masses beneath the %s "
                "(%lld frames with any; %lld came in around its border, %lld after a parent, %lld through it), %lld of "
-               "%lld close pairs left under tolerance (%.2f %%), energy drift %.3g J\n",
+               "%lld close pairs left under tolerance (%.2f %%; %.2f %% without root pairs), energy drift %.3g J\n",
                100 * a.max_stretch, 100 * a.p99_stretch, a.max_beneath,
                std::string(collision_surface_name(scene.collision.surface)).c_str(), a.frames_with_beneath,
                a.entered_around, a.entered_after_parent, a.entered_through,
-               a.pairs_under_tolerance, a.close_pairs_found, 100 * under_share, a.energy_max_drift_j);
+               a.pairs_under_tolerance, a.close_pairs_found, 100 * under_share, 100 * movable_share,
+               a.energy_max_drift_j);
+  if (a.root_pairs.under_tolerance > 0)
+    std::fprintf(stderr, "hairsim run: %d pairs of roots lie under the hair tolerance of %.2f mm (the closest %.2f mm "
+                 "apart): roots move only with the head, so every frame counts them among the pairs left (the share "
+                 "without them is above); fewer strands (hair.strands, a shuffle of the package's roots) make such "
+                 "pairs rarer, a smaller collision.hair_tolerance_m ends them\n",
+                 a.root_pairs.under_tolerance, 1e3 * scene.collision.hair_tolerance_m, 1e3 * a.root_pairs.closest_m);
   if (r.root_lift.lifted > 0)
     std::fprintf(stderr, "hairsim run: %d of %d roots lay inside the %s by more than the skin (up to %.1f mm: the "
                  "scalp's chord sag between its vertices); their strands were moved out along their normals onto it\n",

@@ -1,5 +1,7 @@
 #include "sim/physics/accuracy.h"
 
+#include <algorithm>
+
 #include "collision/hair_broad_phase.h"
 #include "collision/surface_crossings.h"
 #include "core/parallel_for.h"
@@ -34,9 +36,22 @@ FrameAccuracy AccuracyProbe::measure(const HairState& s, const Eigen::Isometry3d
     set.masses_per_strand = s.masses_per_strand;
     set.positions = s.x;
     a.pairs_under_tolerance =
-        int(close_pairs(set, tolerance_m_ * (1 - 1e-3), BroadPhase::uniform_grid, nullptr, threads).size());
+        int(close_pairs(set, counted_under_m(), BroadPhase::uniform_grid, nullptr, threads).size());
   }
   return a;
+}
+
+RootPairs AccuracyProbe::root_pairs(const HairState& s) const {
+  RootPairs r;
+  if (!(tolerance_m_ > 0)) return r;
+  StrandSet roots;  // each root a strand of one mass
+  roots.masses_per_strand = 1;
+  for (size_t i = 0; i < s.x.size(); i += size_t(s.masses_per_strand)) roots.positions.push_back(s.x[i]);
+  const std::vector<ClosePair> pairs = close_pairs(roots, counted_under_m(), BroadPhase::uniform_grid);
+  r.under_tolerance = int(pairs.size());
+  for (const ClosePair& p : pairs)
+    r.closest_m = std::min(r.closest_m, (roots.positions[size_t(p.i)] - roots.positions[size_t(p.j)]).norm());
+  return r;
 }
 
 int AccuracyProbe::crossings(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {

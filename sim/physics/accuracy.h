@@ -26,6 +26,7 @@
 //                             (0.1 % slack for rounding: a pair pushed to the
 //                             tolerance exactly is not counted)
 //   energy_j                  kinetic + gravitational + spring energy
+#include <limits>
 #include <memory>
 #include <utility>
 #include <vector>
@@ -48,6 +49,11 @@ struct FrameAccuracy {
   double energy_j = 0;
 };
 
+struct RootPairs {
+  int under_tolerance = 0;
+  double closest_m = std::numeric_limits<double>::infinity();
+};
+
 class AccuracyProbe {
  public:
   // surface: what the masses collide with, in the head frame; centre: a
@@ -61,6 +67,12 @@ class AccuracyProbe {
   FrameAccuracy measure(const HairState& s, const Eigen::Isometry3d& pose, const HairPhysics& p, int threads = 1,
                         std::vector<char>* beneath = nullptr) const;
 
+  // The pairs of roots of different strands under the tolerance, as measure
+  // counts them, and the closest pair's distance (infinity when none).
+  // Roots move only with the head, so these pairs are among every frame's
+  // pairs_under_tolerance, and no contact response can part them.
+  RootPairs root_pairs(const HairState& s) const;
+
   // The surface's faces the segment a -> b (head frame) crosses, -1 when it
   // meets an edge or a vertex (SurfaceCrossings::crossings).
   int crossings(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const;
@@ -69,6 +81,8 @@ class AccuracyProbe {
   std::unique_ptr<SurfaceCrossings> crossings_;
   Eigen::Vector3d centre_;
   double tolerance_m_;
+  // What a pair must be under to count: the tolerance less 0.1 % for rounding.
+  double counted_under_m() const { return tolerance_m_ * (1 - 1e-3); }
 };
 
 // A run's frames measured one after another: each frame's figures, and the
@@ -78,6 +92,7 @@ class AccuracyTrack {
  public:
   explicit AccuracyTrack(AccuracyProbe probe) : probe_(std::move(probe)) {}
   FrameAccuracy measure(const HairState& s, const Eigen::Isometry3d& pose, const HairPhysics& p, int threads = 1);
+  const AccuracyProbe& probe() const { return probe_; }
 
  private:
   AccuracyProbe probe_;

@@ -31,6 +31,7 @@ RunSummary run_scene(const Scene& sc, const Package& package, const FrameSink& k
   AccuracyTrack referee(AccuracyProbe(surface, drape_centre(package.scalp),
                                       sc.collision.hair == HairCollision::none ? 0.0 : sc.collision.hair_tolerance_m));
   RunAccuracy& acc = out.accuracy;
+  acc.root_pairs = referee.probe().root_pairs(s);
   const auto measure = [&]() {
     const auto start = Clock::now();
     const FrameAccuracy a = referee.measure(s, motion(sim.t_s()), sc.physics, scene_threads(sc));
@@ -39,7 +40,6 @@ RunSummary run_scene(const Scene& sc, const Package& package, const FrameSink& k
     acc.max_beneath = std::max(acc.max_beneath, a.beneath), acc.frames_with_beneath += a.beneath > 0;
     acc.entered_around += a.entered_around, acc.entered_after_parent += a.entered_after_parent;
     acc.entered_through += a.entered_through;
-    acc.pairs_under_tolerance += a.pairs_under_tolerance;
     acc.energy_end_j = a.energy_j;
     acc.energy_max_drift_j = std::max(acc.energy_max_drift_j, std::abs(a.energy_j - acc.energy_start_j));
     return a;
@@ -72,6 +72,7 @@ RunSummary run_scene(const Scene& sc, const Package& package, const FrameSink& k
     acc.hair_crossings += stats.hair_crossings, acc.strands_stopped += stats.strands_stopped;
     acc.hair_crossings_left += stats.hair_crossings_left;
     const FrameAccuracy a = measure();
+    acc.pairs_under_tolerance += a.pairs_under_tolerance;  // against the pairs this frame's substeps found
     if (frame % sc.outputs.frames_every == 0 || renders.count(frame) > 0) emit(frame, stats, a);
     if (progress) progress(frame, frames);
   }

@@ -35,8 +35,9 @@ struct RunAccuracy {
   int max_beneath = 0;                      // the most masses beneath the surface at a frame's end
   long long frames_with_beneath = 0;
   long long entered_around = 0, entered_after_parent = 0, entered_through = 0;  // newly beneath (FrameAccuracy's), summed
-  long long pairs_under_tolerance = 0;      // summed over the frames' ends
+  long long pairs_under_tolerance = 0;      // summed over the simulated frames' ends (not frame 0's)
   long long close_pairs_found = 0;          // by each frame's last substep, summed over the frames
+  RootPairs root_pairs;                     // under the tolerance at every frame, in both sums: no response parts them
   long long hair_crossings = 0, strands_stopped = 0, hair_crossings_left = 0;  // hair_continuous: FrameStats', summed
   double energy_start_j = 0, energy_end_j = 0, energy_max_drift_j = 0;  // drift: |E - E(frame 0)|
 };

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cmath>
+#include <limits>
 
 #include "sim/physics/accuracy.h"
 
@@ -70,6 +72,46 @@ TEST(AccuracyProbe, ListsTheFirstMassesBeneathAndCountsThemAll) {
   EXPECT_EQ(a.beneath, strands);
   ASSERT_EQ(int(a.beneath_masses.size()), kListedBeneath);
   for (int k = 0; k < kListedBeneath; ++k) EXPECT_EQ(a.beneath_masses[size_t(k)], 2 * k + 1);
+}
+
+// Roots scattered 0.5-3 mm apart with their strands fanned apart, then the
+// whole hair turned and moved 40 m away (roots move only with the head): the
+// root pairs are those a brute-force count of the roots finds under the
+// tolerance (less the referee's 0.1 %), each of them among the frame's pairs
+// under the tolerance, and no mass beyond a root counts.
+TEST(AccuracyProbe, CountsThePairsOfRootsUnderTheToleranceThatNoResponseCanPart) {
+  TriMesh square;
+  square.vertices = {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}};
+  square.faces = {{0, 1, 2}, {0, 2, 3}};
+  const double tol = 0.002;
+  const AccuracyProbe probe(square, Eigen::Vector3d(0, 0, -10), tol);
+  const Eigen::Isometry3d turned =
+      Eigen::Translation3d(40, -3, 7) * Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized());
+  HairState s;
+  s.masses_per_strand = 3, s.rest_length_m = 0.05, s.mass_kg = 1e-3;
+  std::vector<Eigen::Vector3d> roots;
+  for (int k = 0; k < 40; ++k) roots.push_back({0.0013 * (k % 8) + 0.0004 * (k % 3), 0.0017 * (k / 8), 0.0});
+  roots.push_back(roots[5] + Eigen::Vector3d(0.0019995, 0, 0));  // inside the 0.1 % slack: not counted
+  for (size_t k = 0; k < roots.size(); ++k) {
+    const Eigen::Vector3d out(std::cos(0.3 * double(k)), std::sin(0.3 * double(k)), 1);  // fanned: apart beyond the root
+    for (int m = 0; m < s.masses_per_strand; ++m) s.x.push_back(turned * (roots[k] + 0.05 * m * out));
+  }
+  s.v.assign(s.x.size(), Eigen::Vector3d::Zero());
+  int expected = 0;
+  double closest = std::numeric_limits<double>::infinity();
+  for (size_t a = 0; a < roots.size(); ++a)
+    for (size_t b = a + 1; b < roots.size(); ++b) {
+      const double d = (roots[a] - roots[b]).norm();
+      if (d <= tol * (1 - 1e-3)) ++expected, closest = std::min(closest, d);
+    }
+  ASSERT_GT(expected, 20);
+  const RootPairs r = probe.root_pairs(s);
+  EXPECT_EQ(r.under_tolerance, expected);
+  EXPECT_NEAR(r.closest_m, closest, 1e-12);
+  const FrameAccuracy a = probe.measure(s, Eigen::Isometry3d::Identity(), HairPhysics{});
+  EXPECT_EQ(a.pairs_under_tolerance, expected);  // the strands part beyond their roots
+  const AccuracyProbe no_hair_collision(square, Eigen::Vector3d(0, 0, -10), 0.0);
+  EXPECT_EQ(no_hair_collision.root_pairs(s).under_tolerance, 0);
 }
 
 }  // namespace
