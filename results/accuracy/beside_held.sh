@@ -1,5 +1,5 @@
-# Sourced by results/accuracy/sweep_run.sh and refind_run.sh (after run_common.sh and
-# packages.sh): beside_held KIND OUT N... runs each scene's before, held_N and KIND_N
+# Sourced by results/accuracy/sweep_run.sh and refind_run.sh (after run_common.sh, with the
+# packages made): beside_held KIND OUT N... runs each scene's before, held_N and KIND_N
 # (results/accuracy/scenes.py) in turn for three rounds, so every variant meets the same
 # machine, in build/accuracy_OUT (results/accuracy/OUT's folders joined by _); then
 # OUT/summary.csv, summary.json and accuracy_vs_cost.png (plot.py), recorded as made by

@@ -8,7 +8,7 @@
 # Runs from the checkout's top folder.
 #   results/accuracy/refind_run.sh [--busy-core]
 source "$(dirname "$0")/../run_common.sh"
-source results/accuracy/packages.sh
+have_package demo table1 scan
 source results/accuracy/beside_held.sh
 dst=results/accuracy/refind
 if [ "${1:-}" = --busy-core ]; then

@@ -6,7 +6,7 @@
 # top folder; makes the packages it needs (as results/table1 and results/lod do).
 #   results/accuracy/run.sh
 source "$(dirname "$0")/../run_common.sh"
-source results/accuracy/packages.sh
+have_package demo table1 scan
 mkdir -p build/accuracy
 /usr/bin/python3 results/accuracy/scenes.py . > build/accuracy/variants.txt
 for round in 1 2 3; do

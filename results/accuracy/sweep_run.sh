@@ -6,7 +6,7 @@
 # and the violent shake's frame 15. Runs from the checkout's top folder.
 #   results/accuracy/sweep_run.sh
 source "$(dirname "$0")/../run_common.sh"
-source results/accuracy/packages.sh
+have_package demo table1 scan
 source results/accuracy/beside_held.sh
 beside_held sweep results/accuracy/sweep 4 16 64
 out=build/accuracy_sweep

@@ -7,9 +7,7 @@
 # packages it needs.
 #   results/ccd/hair_run.sh
 source "$(dirname "$0")/../run_common.sh"
-[ -f build/demo/package/head.glb ] || "$bin/scalp_tools" preprocess --input build/assets/synthetic_head.obj --out build/demo/package > /dev/null
-[ -f build/table1/package/head.glb ] || "$bin/scalp_tools" preprocess --scalp-triangles 104 --out build/table1/package > /dev/null
-[ -f build/lod/scan_package/head.glb ] || "$bin/scalp_tools" preprocess --input "$scan" --roots 100000 --out build/lod/scan_package > /dev/null
+have_package demo table1 scan
 mkdir -p build/accuracy
 /usr/bin/python3 results/accuracy/scenes.py . > /dev/null
 out=results/ccd/hair_continuous.txt

@@ -7,7 +7,7 @@
 # From the checkout's top folder: the recorded commands name paths relative to it.
 #   results/lod/run.sh
 source "$(dirname "$0")/../run_common.sh"
-"$bin/scalp_tools" preprocess --input "$scan" --roots 100000 --out build/lod/scan_package > /dev/null
+make_package scan
 "$bin/hairsim" plan --scene results/lod/scene.json --out results/lod --samples 4 --divisors 1 --divisors 4 \
   --divisors 16 --divisors 64 --divisors 256 > /dev/null
 "$bin/hairsim" guides --scene results/lod/scene.json --guides 5000 --render-strands 100000 --render-points 20 \

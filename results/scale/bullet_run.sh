@@ -5,5 +5,5 @@
 # bullet.md. Runs from the checkout's top folder (about 10 minutes here: Bullet's frames take seconds).
 #   results/scale/bullet_run.sh [extra bench options]
 source "$(dirname "$0")/../run_common.sh"
-"$bin/scalp_tools" preprocess --scalp-triangles 104 --out build/table1/package > /dev/null
+make_package table1
 "$bin/hairsim" bench bullet --package build/table1/package --out results/scale "$@"

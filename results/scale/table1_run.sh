@@ -5,5 +5,5 @@
 # Runs from the checkout's top folder.
 #   results/scale/table1_run.sh
 source "$(dirname "$0")/../run_common.sh"
-"$bin/scalp_tools" preprocess --scalp-triangles 104 --out build/table1/package > /dev/null
+make_package table1
 "$bin/hairsim" bench table1 --package build/table1/package --out results/scale/table1 --contend 1 "$@"

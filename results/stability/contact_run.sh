@@ -3,5 +3,5 @@
 # stretch_penetration_vs_cost.png. Runs from the checkout's top folder; makes the package it needs.
 #   results/stability/contact_run.sh
 source "$(dirname "$0")/../run_common.sh"
-[ -f build/table1/package/head.glb ] || "$bin/scalp_tools" preprocess --scalp-triangles 104 --out build/table1/package > /dev/null
+have_package table1
 /usr/bin/python3 results/stability/contact.py "$bin"
