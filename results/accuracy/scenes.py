@@ -61,5 +61,5 @@ if __name__ == "__main__":
                 s["collision"]["contact_refind"] = REFIND_EVERY
             s.setdefault("outputs", {})["render_frames"] = []
             json.dump(s, open(os.path.join(out, f"{name}_{v}.json"), "w"), indent=1)
-            if v in VARIANTS:  # run.sh's list (beside_held.sh names its own)
+            if v in VARIANTS:  # run.sh's list (in_turn.sh names its own)
                 print(f"{name}_{v}")

@@ -2,12 +2,12 @@
 # The sweep from the roots (collision.contact_sweep, sim/physics/contact_passes.h)
 # beside the held rounds it starts: each scene's before, held_N and sweep_N
 # (N 4, 16, 64; results/accuracy/scenes.py), run in turn for three rounds
-# (beside_held.sh); then sweep/summary.csv, summary.json, accuracy_vs_cost.png
+# (in_turn.sh); then sweep/summary.csv, summary.json, accuracy_vs_cost.png
 # and the violent shake's frame 15. Runs from the checkout's top folder.
 #   results/accuracy/sweep_run.sh
 source "$(dirname "$0")/../run_common.sh"
 have_package demo table1 scan
-source results/accuracy/beside_held.sh
+source results/accuracy/in_turn.sh
 beside_held sweep results/accuracy/sweep 4 16 64
 out=build/accuracy_sweep
 # The violent shake's hair at frame 15 (0.5 s): lengths kept, held + 16 rounds, and the sweep first.

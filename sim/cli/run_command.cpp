@@ -213,12 +213,7 @@ void run(const RunOptions& o) {
   if (hair_export) hair_export->commit();
   const double render_s = renderer ? renderer->seconds() : 0.0;
   const RunAccuracy& a = r.accuracy;
-  const double under_share = a.close_pairs_found ? double(a.pairs_under_tolerance) / double(a.close_pairs_found) : 0.0;
-  // The share that a response could have parted: the root pairs taken out of both sums, a frame's each.
-  const long long root_pairs_in_all = (long long)a.root_pairs.under_tolerance * r.frames;
-  const long long movable_found = a.close_pairs_found - root_pairs_in_all;
-  const double movable_share =
-      movable_found > 0 ? double(a.pairs_under_tolerance - root_pairs_in_all) / double(movable_found) : 0.0;
+  const double under_share = pairs_left_share(r, false), movable_share = pairs_left_share(r, true);
   json index = {
       {"format", "frames.bin: float32 x y z per mass, masses in strand order, frames in this order"},
       {"strands", r.strands}, {"masses_per_strand", r.masses_per_strand}, {"frame_s", scene.time.frame_s},

@@ -79,6 +79,13 @@ RunSummary run_scene(const Scene& sc, const Package& package, const FrameSink& k
   return out;
 }
 
+double pairs_left_share(const RunSummary& r, bool without_root_pairs) {
+  const RunAccuracy& a = r.accuracy;
+  const long long roots = without_root_pairs ? (long long)a.root_pairs.under_tolerance * r.frames : 0;
+  const long long found = a.close_pairs_found - roots;
+  return found > 0 ? double(a.pairs_under_tolerance - roots) / double(found) : 0.0;
+}
+
 std::vector<RunFrame> run_scene_frames(const Scene& scene, const Package& package, RunSummary* summary) {
   std::vector<RunFrame> frames;
   const RunSummary s = run_scene(scene, package, [&](const RunFrame& f) { frames.push_back(f); });

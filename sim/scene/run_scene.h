@@ -60,6 +60,10 @@ struct RunSummary {
   RootLift root_lift;               // grown strands moved out onto the collision surface
 };
 
+// The share of the close pairs found that were left under the tolerance (0 when none were found).
+// without_root_pairs: the root pairs, in both sums at every simulated frame, taken out of both.
+double pairs_left_share(const RunSummary& r, bool without_root_pairs);
+
 // Frame 0 (the settled hair), every frames_every-th frame and every render
 // frame, in order. The frame is reused: copy what must outlive the call.
 using FrameSink = std::function<void(const RunFrame&)>;

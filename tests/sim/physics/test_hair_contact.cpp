@@ -168,38 +168,19 @@ TEST(HairContact, PushesRepeatedOverTheSamePairsConverge) {
   EXPECT_EQ(under(), 0);
 }
 
-// Two strands of 20 masses from roots 2.5 mm apart, the second leaning onto the first and crossing
-// it at a shallow angle, no scalp: the rounds after a step push the step's pairs apart and restore
-// the lengths from the roots. One round leaves pairs under the tolerance, 40 none, every segment at
-// rest length, and the pairs under the tolerance before the rounds are reported.
-TEST(HairContact, ContactPassesSeparateLayeredStrandsAndKeepTheirLengths) {
-  HairState s;
-  s.masses_per_strand = 20, s.rest_length_m = 0.003, s.mass_kg = 1e-5;
-  for (int k = 0; k < 2; ++k) {
-    const Eigen::Vector3d root(0.0025 * k, 0, 0), dir = Eigen::Vector3d(-0.05 * k, -1, 0).normalized();
-    s.root_head.push_back(root), s.normal_head.push_back(Eigen::Vector3d::UnitY());
-    for (int m = 0; m < 20; ++m) s.x.push_back(root + m * 0.003 * dir);
-  }
-  s.v.assign(s.x.size(), Eigen::Vector3d::Zero());
-  HairPhysics p;
-  StepInputs in;
-  in.physics = &p;
-  const auto under = [](HairState& t) { return find_close_pairs(t, BroadPhase::exhaustive, 0.002 * (1 - 1e-3), 1).size(); };
-  HairState one = s;
-  const PassesStats first = contact_and_length_passes(one, in, BroadPhase::uniform_grid, 0.002, {.passes = 1});
-  EXPECT_EQ(size_t(first.pairs_found), find_close_pairs(s, BroadPhase::exhaustive, 0.002, 1).size());
-  EXPECT_GE(first.pairs_found, 16);  // masses 4 to 19 of each strand
-  EXPECT_GT(under(one), 0u) << "one round should not be enough here, or the test shows nothing";
-  const PassesStats all = contact_and_length_passes(s, in, BroadPhase::uniform_grid, 0.002, {.passes = 40});
-  EXPECT_EQ(under(s), 0u);
-  EXPECT_LT(all.rounds, 40);  // stopped when none was left
-  for (size_t i = 1; i < s.x.size(); ++i)
-    if (!s.is_root(i)) {
-      EXPECT_NEAR((s.x[i] - s.x[i - 1]).norm(), 0.003, 1e-12) << i;
+namespace {
+
+// Mass pairs of different strands under the 2 mm tolerance the tests below use (less the
+// referee's 0.1 %, as sim/physics/accuracy.h counts them), by the exhaustive search.
+size_t pairs_left(HairState& t) { return find_close_pairs(t, BroadPhase::exhaustive, 0.002 * (1 - 1e-3), 1).size(); }
+
+// Every segment at the tests' rest length, 3 mm.
+void expect_at_rest_length(const HairState& t) {
+  for (size_t i = 1; i < t.x.size(); ++i)
+    if (!t.is_root(i)) {
+      EXPECT_NEAR((t.x[i] - t.x[i - 1]).norm(), 0.003, 1e-12) << i;
     }
 }
-
-namespace {
 
 // A row of `count` strands of 30 masses, roots 2.5 mm apart, fanned through each other by `spread`
 // (their tips' lean grows by it from strand to strand), still.
@@ -218,6 +199,33 @@ HairState fanned_strands(int count, double spread) {
 
 }  // namespace
 
+// Two strands of 20 masses from roots 2.5 mm apart, the second leaning onto the first and crossing
+// it at a shallow angle, no scalp: the rounds after a step push the step's pairs apart and restore
+// the lengths from the roots. One round leaves pairs under the tolerance, 40 none, every segment at
+// rest length, and the pairs under the tolerance before the rounds are reported.
+TEST(HairContact, ContactPassesSeparateLayeredStrandsAndKeepTheirLengths) {
+  HairState s;
+  s.masses_per_strand = 20, s.rest_length_m = 0.003, s.mass_kg = 1e-5;
+  for (int k = 0; k < 2; ++k) {
+    const Eigen::Vector3d root(0.0025 * k, 0, 0), dir = Eigen::Vector3d(-0.05 * k, -1, 0).normalized();
+    s.root_head.push_back(root), s.normal_head.push_back(Eigen::Vector3d::UnitY());
+    for (int m = 0; m < 20; ++m) s.x.push_back(root + m * 0.003 * dir);
+  }
+  s.v.assign(s.x.size(), Eigen::Vector3d::Zero());
+  HairPhysics p;
+  StepInputs in;
+  in.physics = &p;
+  HairState one = s;
+  const PassesStats first = contact_and_length_passes(one, in, BroadPhase::uniform_grid, 0.002, {.passes = 1});
+  EXPECT_EQ(size_t(first.pairs_found), find_close_pairs(s, BroadPhase::exhaustive, 0.002, 1).size());
+  EXPECT_GE(first.pairs_found, 16);  // masses 4 to 19 of each strand
+  EXPECT_GT(pairs_left(one), 0u) << "one round should not be enough here, or the test shows nothing";
+  const PassesStats all = contact_and_length_passes(s, in, BroadPhase::uniform_grid, 0.002, {.passes = 40});
+  EXPECT_EQ(pairs_left(s), 0u);
+  EXPECT_LT(all.rounds, 40);  // stopped when none was left
+  expect_at_rest_length(s);
+}
+
 // The sweep from the roots before the rounds (contact_passes.h, sweep_first), on the layered
 // strands above and on rows of 12 and 160 strands fanned through each other: where one round leaves
 // pairs under the tolerance, the sweep and one round leave fewer, every segment at rest length, and
@@ -226,7 +234,6 @@ TEST(HairContact, SweepFromTheRootsPartsPairsAtRestLengthOnAnyThreadCount) {
   HairPhysics p;
   StepInputs in;
   in.physics = &p;
-  const auto under = [](HairState& t) { return find_close_pairs(t, BroadPhase::exhaustive, 0.002 * (1 - 1e-3), 1).size(); };
   for (const auto& [count, spread] : {std::pair{12, 0.05}, {12, 0.2}, {160, 0.01}}) {
     const HairState start = fanned_strands(count, spread);
     HairState round = start, swept = start, swept_2 = start;
@@ -237,15 +244,12 @@ TEST(HairContact, SweepFromTheRootsPartsPairsAtRestLengthOnAnyThreadCount) {
     in.threads = 1;
     HairState before = start;
     EXPECT_EQ(size_t(st.pairs_found), find_close_pairs(before, BroadPhase::exhaustive, 0.002, 1).size()) << spread;
-    EXPECT_GT(under(round), 0u) << spread << ": one round should leave pairs, or the test shows nothing";
-    EXPECT_LT(under(swept), under(round)) << spread;
+    EXPECT_GT(pairs_left(round), 0u) << spread << ": one round should leave pairs, or the test shows nothing";
+    EXPECT_LT(pairs_left(swept), pairs_left(round)) << spread;
     EXPECT_EQ(swept.x, swept_2.x) << spread;
-    for (size_t i = 1; i < swept.x.size(); ++i)
-      if (!swept.is_root(i)) {
-        EXPECT_NEAR((swept.x[i] - swept.x[i - 1]).norm(), 0.003, 1e-12) << i;
-      }
+    expect_at_rest_length(swept);
     std::printf("spread %.2f: found %d, one round leaves %zu, the sweep and one round %zu\n", spread, st.pairs_found,
-                under(round), under(swept));
+                pairs_left(round), pairs_left(swept));
   }
 }
 
@@ -260,13 +264,6 @@ TEST(HairContact, PairsFoundAgainWhenTheRoundsMayHaveCarriedMassesIntoUnwatchedO
   HairPhysics p;
   StepInputs in;
   in.physics = &p;
-  const auto under = [](HairState& t) { return find_close_pairs(t, BroadPhase::exhaustive, 0.002 * (1 - 1e-3), 1).size(); };
-  const auto at_rest_length = [](const HairState& t) {
-    for (size_t i = 1; i < t.x.size(); ++i)
-      if (!t.is_root(i)) {
-        EXPECT_NEAR((t.x[i] - t.x[i - 1]).norm(), 0.003, 1e-12) << i;
-      }
-  };
   for (const double spread : {0.05, 0.2}) {
     HairState watched = fanned_strands(40, spread), refound = watched;
     const PassesStats a = contact_and_length_passes(watched, in, BroadPhase::uniform_grid, 0.002, {.passes = 32});
@@ -275,16 +272,16 @@ TEST(HairContact, PairsFoundAgainWhenTheRoundsMayHaveCarriedMassesIntoUnwatchedO
     EXPECT_EQ(a.rounds, 32) << spread << ": the rounds should not converge, or the test shows nothing";
     EXPECT_EQ(a.refinds, 0) << spread;
     EXPECT_GT(b.refinds, 0) << spread;
-    EXPECT_LT(double(under(refound)), 0.6 * double(under(watched))) << spread;
-    at_rest_length(refound);
+    EXPECT_LT(double(pairs_left(refound)), 0.6 * double(pairs_left(watched))) << spread;
+    expect_at_rest_length(refound);
     std::printf("spread %.2f: 32 rounds leave %zu, with the pairs found again every 8 rounds (%d times) %zu\n", spread,
-                under(watched), b.refinds, under(refound));
+                pairs_left(watched), b.refinds, pairs_left(refound));
     HairState all = fanned_strands(40, spread);
     const PassesStats c =
         contact_and_length_passes(all, in, BroadPhase::uniform_grid, 0.002, {.passes = 200, .refind_every = 1});
     EXPECT_LT(c.rounds, 200) << spread;
-    EXPECT_EQ(under(all), 0u) << spread;
-    at_rest_length(all);
+    EXPECT_EQ(pairs_left(all), 0u) << spread;
+    expect_at_rest_length(all);
   }
   HairState two;
   two.masses_per_strand = 10, two.rest_length_m = 0.003, two.mass_kg = 1e-5;
@@ -299,7 +296,7 @@ TEST(HairContact, PairsFoundAgainWhenTheRoundsMayHaveCarriedMassesIntoUnwatchedO
   EXPECT_GT(d.pairs_found, 0);
   EXPECT_GT(d.rounds, 0);
   EXPECT_EQ(d.refinds, 0);
-  EXPECT_EQ(under(two), 0u);
+  EXPECT_EQ(pairs_left(two), 0u);
 }
 
 // Hair resting on hair (sim/physics/hair_support.h): three strands' masses stacked 2 mm apart above

@@ -77,6 +77,23 @@ TEST(RunScene, ViolentShakeLeavesNoMassInsideTheHeadUnderTheScalp) {
   for (const RunFrame& f : kept) ASSERT_EQ(f.accuracy.beneath, 0) << "frame " << f.index;
 }
 
+// The share of pairs left, with and without the root pairs (in both sums at every frame): the demo's
+// refind_64 figures (results/accuracy/README.md), none found, and only root pairs found.
+TEST(RunScene, SharesOfPairsLeftTakeTheRootPairsOutOfBothSums) {
+  RunSummary r;
+  r.frames = 90;
+  r.accuracy.pairs_under_tolerance = 828, r.accuracy.close_pairs_found = 384665;
+  r.accuracy.root_pairs.under_tolerance = 8;
+  EXPECT_DOUBLE_EQ(pairs_left_share(r, false), 828.0 / 384665.0);
+  EXPECT_DOUBLE_EQ(pairs_left_share(r, true), 108.0 / 383945.0);
+  r.accuracy.pairs_under_tolerance = r.accuracy.close_pairs_found = 720;
+  EXPECT_DOUBLE_EQ(pairs_left_share(r, false), 1.0);
+  EXPECT_EQ(pairs_left_share(r, true), 0.0);
+  r.accuracy = {};
+  EXPECT_EQ(pairs_left_share(r, false), 0.0);
+  EXPECT_EQ(pairs_left_share(r, true), 0.0);
+}
+
 TEST(RunScene, SameSceneGivesBitIdenticalFramesOnAnyNumberOfThreads) {
   ASSERT_TRUE(test::have(test::synthetic_head_obj()));
   Scene sc = violent_shake();
